@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+# C is required: VTK's MPI module needs MPI::MPI_C.
+project(Waymark VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_AUTOMOC ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(WAYMARK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(WAYMARK_BUILD_TESTS "Build the test suite" ON)
+option(WAYMARK_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+if(WAYMARK_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGLWidgets PrintSupport Svg WebSockets Network
+             Concurrent Charts Test)
+find_package(yaml-cpp REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# Only the modules we use: plain ${OpenCV_LIBS} pulls highgui, which loads Qt5 into the process.
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs)
+
+# Warnings for our own targets only; imported targets stay system headers.
+function(waymark_defaults target)
+    target_compile_options(${target} PRIVATE -Wall -Wextra)
+    target_compile_definitions(${target} PRIVATE QT_NO_KEYWORDS
+                                                 WAYMARK_VERSION="${PROJECT_VERSION}")
+endfunction()
+
+add_subdirectory(model)
+add_subdirectory(io)
+add_subdirectory(app)
+add_subdirectory(resources)
+
+if(WAYMARK_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+if(WAYMARK_BUILD_BENCHMARKS)
+    add_subdirectory(bench)
+endif()

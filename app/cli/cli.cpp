@@ -1,0 +1,81 @@
+#include "cli.h"
+
+#include "commands.h"
+
+#include <cstdio>
+
+namespace waymark::cli {
+
+const std::vector<Command>& commands() {
+    static const std::vector<Command> table{
+        {"map-info", "Size, resolution, origin and cell counts of a ROS map YAML", runMapInfo},
+        {"validate", "Check a project: files, ids, names, annotations inside their maps", runValidate},
+        {"export", "Write annotated map images and a JSON summary of a project", runExport},
+    };
+    return table;
+}
+
+const Command* findCommand(const QString& name) {
+    for (const Command& c : commands())
+        if (name == QLatin1String(c.name))
+            return &c;
+    return nullptr;
+}
+
+QTextStream& out() {
+    static QTextStream stream(stdout);
+    return stream;
+}
+
+QTextStream& err() {
+    static QTextStream stream(stderr);
+    return stream;
+}
+
+namespace {
+
+void printHelp() {
+    out() << "Usage: waymark [<project.waymark>]        open the editor\n"
+             "       waymark <command> [options...]     run a command without a display\n\n"
+             "Commands:\n";
+    for (const Command& c : commands())
+        out() << "  " << QString::fromLatin1(c.name).leftJustified(12) << ' ' << c.summary << '\n';
+    out() << "\nRun 'waymark <command> --help' for a command's options.\n"
+             "Exit codes: 0 success, 1 the input is bad or the check failed, 2 usage or I/O error.\n";
+    out().flush();
+}
+
+} // namespace
+
+bool wantsCommandLine(const QStringList& arguments) {
+    if (arguments.size() < 2)
+        return false;
+    const QString& first = arguments.at(1);
+    return findCommand(first) || first == QLatin1String("--help") || first == QLatin1String("-h") ||
+           first == QLatin1String("--version") || first == QLatin1String("-v");
+}
+
+int run(const QStringList& arguments) {
+    const QString first = arguments.value(1);
+    if (first == QLatin1String("--help") || first == QLatin1String("-h")) {
+        printHelp();
+        return Success;
+    }
+    if (first == QLatin1String("--version") || first == QLatin1String("-v")) {
+        out() << "waymark " << WAYMARK_VERSION << '\n';
+        out().flush();
+        return Success;
+    }
+    const Command* command = findCommand(first);
+    if (!command) {
+        err() << "waymark: unknown command '" << first << "' (see waymark --help)\n";
+        err().flush();
+        return UsageOrIo;
+    }
+    const int code = command->run(arguments.mid(2));
+    out().flush();
+    err().flush();
+    return code;
+}
+
+} // namespace waymark::cli

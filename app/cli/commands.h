@@ -1,0 +1,12 @@
+#pragma once
+
+#include <QStringList>
+
+namespace waymark::cli {
+
+// The entry points of the commands, one file each; the table in cli.cpp names them.
+int runMapInfo(const QStringList& args);
+int runValidate(const QStringList& args);
+int runExport(const QStringList& args);
+
+} // namespace waymark::cli

@@ -1,0 +1,7 @@
+# Benchmarks (Google Benchmark): figures for the closing notes, never pass/fail.
+find_package(benchmark REQUIRED)
+
+add_executable(waymark_map_load_bench map_load_bench.cpp peak_memory.cpp)
+target_link_libraries(waymark_map_load_bench PRIVATE waymark_io benchmark::benchmark opencv_core opencv_imgcodecs)
+target_compile_definitions(waymark_map_load_bench PRIVATE WAYMARK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+waymark_defaults(waymark_map_load_bench)

@@ -1,0 +1,41 @@
+#pragma once
+
+#include "model/project.h"
+#include "model/result.h"
+
+#include <QByteArray>
+#include <QJsonObject>
+#include <QString>
+
+#include <functional>
+#include <vector>
+
+namespace waymark {
+
+/// The project format this build writes. Older versions are migrated on reading; newer ones are refused.
+constexpr int kProjectFormatVersion = 1;
+
+/// One step of the migration chain: turns a document of version N into one of version N + 1.
+using ProjectMigration = std::function<Status(QJsonObject& root)>;
+/// migrations()[i] migrates version i + 1 to i + 2.
+const std::vector<ProjectMigration>& projectMigrations();
+
+/// Parses a project document (maps are not loaded). Checks the format tag and version, every field's
+/// type, and the project's integrity (unique ids, no dangling references); errors name the field.
+Result<Project> projectFromJson(const QByteArray& json, const QString& path);
+QByteArray projectToJson(const Project& project);
+
+Result<Project> readProjectFile(const QString& path);
+/// Writes atomically (QSaveFile): a failed save leaves the previous file as it was.
+Status writeProjectFile(const QString& path, const Project& project);
+
+/// Loads the grid of every map from its YAML (relative to the project file's folder). Returns an error
+/// per map that could not be loaded; those maps keep a null grid.
+std::vector<Error> loadProjectMaps(Project& project, const QString& projectPath);
+
+/// The absolute path of a map's YAML.
+QString resolveMapPath(const QString& projectPath, const QString& sourcePath);
+/// The path to store for a map file, relative to the project's folder when possible.
+QString relativeMapPath(const QString& projectPath, const QString& mapFilePath);
+
+} // namespace waymark

@@ -1,0 +1,19 @@
+# Domain objects, the document and its undo commands, algorithms. No Qt Widgets: Qt6::Gui only for
+# QUndoStack (which Qt 6 keeps in QtGui).
+add_library(waymark_model STATIC
+    connector.cpp
+    document.cpp
+    geometry.cpp
+    object_property.cpp
+    occupancy_grid.cpp
+    poi.cpp
+    project.cpp
+    project_validator.cpp
+    result.cpp
+    commands/object_commands.cpp
+    commands/set_placement_command.cpp
+    commands/set_property_command.cpp
+)
+target_include_directories(waymark_model PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(waymark_model PUBLIC Qt6::Core Qt6::Gui Eigen3::Eigen)
+waymark_defaults(waymark_model)

@@ -1,0 +1,149 @@
+#include "document.h"
+
+#include "commands/object_commands.h"
+#include "commands/set_placement_command.h"
+#include "commands/set_property_command.h"
+
+#include <cmath>
+
+namespace waymark {
+
+Document::Document(QObject* parent)
+    : Document(Project{}, QString(), parent) {}
+
+Document::Document(Project project, QString filePath, QObject* parent)
+    : QObject(parent)
+    , m_project(std::make_unique<Project>(std::move(project)))
+    , m_undoStack(std::make_unique<QUndoStack>())
+    , m_filePath(std::move(filePath)) {
+    qRegisterMetaType<waymark::Change>();
+    connect(m_undoStack.get(), &QUndoStack::cleanChanged, this,
+            [this](bool clean) { Q_EMIT modifiedChanged(!clean); });
+}
+
+// Out of line: the undo stack's commands point at this document and must go first.
+Document::~Document() {
+    m_undoStack.reset();
+}
+
+void Document::setFilePath(const QString& path) {
+    if (path == m_filePath)
+        return;
+    m_filePath = path;
+    Q_EMIT filePathChanged(path);
+}
+
+void Document::markSaved() {
+    m_undoStack->setClean();
+}
+
+void Document::addFloor(Floor floor) {
+    m_undoStack->push(new AddObjectCommand<Floor>(this, std::move(floor), int(m_project->floors.size())));
+}
+
+void Document::addMap(LocalMap map) {
+    m_undoStack->push(new AddObjectCommand<LocalMap>(this, std::move(map), int(m_project->maps.size())));
+}
+
+void Document::addPoi(Poi poi) {
+    m_undoStack->push(new AddObjectCommand<Poi>(this, std::move(poi), int(m_project->pois.size())));
+}
+
+void Document::addSwitchingNode(SwitchingNode node) {
+    m_undoStack->push(
+        new AddObjectCommand<SwitchingNode>(this, std::move(node), int(m_project->switchingNodes.size())));
+}
+
+void Document::addConnector(Connector connector) {
+    m_undoStack->push(
+        new AddObjectCommand<Connector>(this, std::move(connector), int(m_project->connectors.size())));
+}
+
+bool Document::remove(ObjectKind kind, const QString& id) {
+    auto command = makeRemoveCommand(this, kind, id);
+    if (!command)
+        return false;
+    m_undoStack->push(command.release());
+    return true;
+}
+
+void Document::removeAll(const std::vector<std::pair<ObjectKind, QString>>& objects) {
+    // One macro, each removal computed against the state the previous ones left (a POI whose map is
+    // removed first is already gone).
+    m_undoStack->beginMacro(QStringLiteral("Remove %1 object(s)").arg(objects.size()));
+    for (const auto& [kind, id] : objects)
+        if (auto command = makeRemoveCommand(this, kind, id))
+            m_undoStack->push(command.release());
+    m_undoStack->endMacro();
+}
+
+bool Document::setProperty(ObjectKind kind, const QString& id, Property property, const QVariant& value) {
+    const auto oldValue = readProperty(*m_project, kind, id, property);
+    if (!oldValue)
+        return false;
+    // Try the write so that an invalid value is refused before anything reaches the undo stack.
+    if (!writeProperty(*m_project, kind, id, property, value))
+        return false;
+    const QVariant normalized = *readProperty(*m_project, kind, id, property);
+    writeProperty(*m_project, kind, id, property, *oldValue);
+    if (normalized == *oldValue)
+        return true;
+    m_undoStack->push(new SetPropertyCommand(this, kind, id, property, *oldValue, normalized));
+    return true;
+}
+
+bool Document::setPlacement(const QString& nodeId, const QString& mapId, std::optional<Pose2D> pose) {
+    const SwitchingNode* node = m_project->find<SwitchingNode>(nodeId);
+    if (!node || (pose && !m_project->find<LocalMap>(mapId)))
+        return false;
+    if (pose) {
+        if (!std::isfinite(pose->x) || !std::isfinite(pose->y) || !std::isfinite(pose->theta))
+            return false;
+        pose->theta = normalizeAngle(pose->theta);
+    }
+    std::optional<Pose2D> oldPose;
+    if (node->placements.contains(mapId))
+        oldPose = node->placements.value(mapId);
+    if (oldPose == pose)
+        return true;
+    m_undoStack->push(new SetPlacementCommand(this, nodeId, mapId, oldPose, pose));
+    return true;
+}
+
+QString Document::newId(ObjectKind kind) const {
+    switch (kind) {
+    case ObjectKind::Floor:
+        return m_project->uniqueId(QStringLiteral("floor"));
+    case ObjectKind::Map:
+        return m_project->uniqueId(QStringLiteral("map"));
+    case ObjectKind::Poi:
+        return m_project->uniqueId(QStringLiteral("poi"));
+    case ObjectKind::SwitchingNode:
+        return m_project->uniqueId(QStringLiteral("sn"));
+    case ObjectKind::Connector:
+        return m_project->uniqueId(QStringLiteral("connector"));
+    }
+    return {};
+}
+
+bool Document::applyProperty(ObjectKind kind, const QString& id, Property property, const QVariant& value) {
+    if (!writeProperty(*m_project, kind, id, property, value))
+        return false;
+    Q_EMIT changed(Change{Change::Type::Modified, kind, id, property, {}});
+    return true;
+}
+
+void Document::applyPlacement(const QString& nodeId, const QString& mapId,
+                              const std::optional<Pose2D>& pose) {
+    SwitchingNode* node = m_project->find<SwitchingNode>(nodeId);
+    if (!node)
+        return;
+    if (pose)
+        node->placements.insert(mapId, *pose);
+    else
+        node->placements.remove(mapId);
+    Q_EMIT changed(
+        Change{Change::Type::PlacementChanged, ObjectKind::SwitchingNode, nodeId, std::nullopt, mapId});
+}
+
+} // namespace waymark

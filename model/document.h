@@ -1,0 +1,94 @@
+#pragma once
+
+#include "document_change.h"
+#include "geometry.h"
+#include "object_property.h"
+#include "project.h"
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+
+#include <algorithm>
+
+#include <memory>
+#include <optional>
+#include <utility>
+
+namespace waymark {
+
+/// An open project: owns the data and its undo stack, and announces every change. Views read through
+/// project() and edit through the methods below, each of which pushes one undoable command.
+class Document : public QObject {
+    Q_OBJECT
+
+public:
+    explicit Document(QObject* parent = nullptr);
+    Document(Project project, QString filePath, QObject* parent = nullptr);
+    ~Document() override;
+
+    const Project& project() const { return *m_project; }
+    QUndoStack* undoStack() const { return m_undoStack.get(); }
+
+    QString filePath() const { return m_filePath; }
+    void setFilePath(const QString& path);
+    bool isModified() const { return !m_undoStack->isClean(); }
+    /// Records the current state as the saved one.
+    void markSaved();
+
+    // --- Edits: each one undoable command -------------------------------------------------------
+    void addFloor(Floor floor);
+    void addMap(LocalMap map);
+    void addPoi(Poi poi);
+    void addSwitchingNode(SwitchingNode node);
+    void addConnector(Connector connector);
+    /// Removes an object and what depends on it (a map takes its POIs and placements with it; a
+    /// switching node leaves its connectors; a floor unassigns its maps). Returns false if unknown.
+    bool remove(ObjectKind kind, const QString& id);
+    /// Removes several objects as one undo step.
+    void removeAll(const std::vector<std::pair<ObjectKind, QString>>& objects);
+    /// Returns false (nothing pushed) when the property does not apply or the value is invalid.
+    /// Setting the value an object already has pushes nothing and returns true.
+    bool setProperty(ObjectKind kind, const QString& id, Property property, const QVariant& value);
+    /// Adds, moves or (with nullopt) removes the placement of a switching node on a map.
+    bool setPlacement(const QString& nodeId, const QString& mapId, std::optional<Pose2D> pose);
+    /// A fresh id for a new object: "poi-7", "sn-3", ...
+    QString newId(ObjectKind kind) const;
+
+    // --- Primitive mutations. Only undo commands call these; each emits changed(). ----------------
+    template <class T> void insertObject(int index, T object);
+    template <class T> std::optional<std::pair<int, T>> takeObject(const QString& id);
+    bool applyProperty(ObjectKind kind, const QString& id, Property property, const QVariant& value);
+    void applyPlacement(const QString& nodeId, const QString& mapId, const std::optional<Pose2D>& pose);
+
+Q_SIGNALS:
+    void changed(const waymark::Change& change);
+    void modifiedChanged(bool modified);
+    void filePathChanged(const QString& path);
+
+private:
+    std::unique_ptr<Project> m_project;
+    std::unique_ptr<QUndoStack> m_undoStack;
+    QString m_filePath;
+};
+
+template <class T> void Document::insertObject(int index, T object) {
+    auto& list = m_project->objects<T>();
+    index = std::clamp(index, 0, int(list.size()));
+    const QString id = object.id;
+    list.insert(list.begin() + index, std::move(object));
+    Q_EMIT changed(Change{Change::Type::Added, ObjectTraits<T>::kind, id, std::nullopt, {}});
+}
+
+template <class T> std::optional<std::pair<int, T>> Document::takeObject(const QString& id) {
+    auto& list = m_project->objects<T>();
+    const int index = m_project->indexOf<T>(id);
+    if (index < 0)
+        return std::nullopt;
+    T object = std::move(list[std::size_t(index)]);
+    list.erase(list.begin() + index);
+    Q_EMIT changed(Change{Change::Type::Removed, ObjectTraits<T>::kind, id, std::nullopt, {}});
+    return std::make_pair(index, std::move(object));
+}
+
+} // namespace waymark
