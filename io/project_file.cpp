@@ -122,10 +122,11 @@ QJsonObject toJson(const Floor& f) {
     return o;
 }
 
-QJsonObject toJson(const LocalMap& m) {
-    QJsonObject o{{QStringLiteral("id"), m.id},
-                  {QStringLiteral("name"), m.name},
-                  {QStringLiteral("file"), m.sourcePath}};
+QJsonObject toJson(const LocalMap& m, const QString& projectPath) {
+    const QString file = projectPath.isEmpty() || QDir::isRelativePath(m.sourcePath)
+                             ? m.sourcePath
+                             : relativeMapPath(projectPath, m.sourcePath);
+    QJsonObject o{{QStringLiteral("id"), m.id}, {QStringLiteral("name"), m.name}, {QStringLiteral("file"), file}};
     if (!m.floorId.isEmpty())
         o.insert(QStringLiteral("floor"), m.floorId);
     if (m.floorPlacement)
@@ -177,6 +178,13 @@ template <class T> QJsonArray listToJson(const std::vector<T>& list) {
     QJsonArray a;
     for (const T& item : list)
         a.append(toJson(item));
+    return a;
+}
+
+QJsonArray mapsToJson(const std::vector<LocalMap>& maps, const QString& projectPath) {
+    QJsonArray a;
+    for (const LocalMap& m : maps)
+        a.append(toJson(m, projectPath));
     return a;
 }
 
@@ -241,6 +249,10 @@ Result<Project> projectFromJson(const QByteArray& json, const QString& path) {
         return Error{path, QStringLiteral("field %1").arg(error.left(colon)), error.mid(colon + 2), {}};
     }
 
+    if (!path.isEmpty())
+        for (LocalMap& m : project.maps)
+            m.sourcePath = resolveMapPath(path, m.sourcePath);
+
     const auto problems = checkIntegrity(project);
     if (!problems.empty()) {
         Error e{
@@ -252,12 +264,12 @@ Result<Project> projectFromJson(const QByteArray& json, const QString& path) {
     return project;
 }
 
-QByteArray projectToJson(const Project& project) {
+QByteArray projectToJson(const Project& project, const QString& projectPath) {
     QJsonObject root{{QStringLiteral("format"), kFormatTag},
                      {QStringLiteral("version"), kProjectFormatVersion},
                      {QStringLiteral("name"), project.name},
                      {QStringLiteral("floors"), listToJson(project.floors)},
-                     {QStringLiteral("maps"), listToJson(project.maps)},
+                     {QStringLiteral("maps"), mapsToJson(project.maps, projectPath)},
                      {QStringLiteral("pois"), listToJson(project.pois)},
                      {QStringLiteral("switching_nodes"), listToJson(project.switchingNodes)},
                      {QStringLiteral("connectors"), listToJson(project.connectors)}};
@@ -280,7 +292,7 @@ Status writeProjectFile(const QString& path, const Project& project) {
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
         return Error::io(path, QStringLiteral("cannot write: %1").arg(file.errorString()));
-    file.write(projectToJson(project));
+    file.write(projectToJson(project, path));
     if (!file.commit())
         return Error::io(path, QStringLiteral("cannot write: %1").arg(file.errorString()));
     return std::nullopt;

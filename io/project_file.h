@@ -22,8 +22,10 @@ const std::vector<ProjectMigration>& projectMigrations();
 
 /// Parses a project document (maps are not loaded). Checks the format tag and version, every field's
 /// type, and the project's integrity (unique ids, no dangling references); errors name the field.
+/// Map file paths come back absolute, resolved against `path`'s folder (when `path` is not empty).
 Result<Project> projectFromJson(const QByteArray& json, const QString& path);
-QByteArray projectToJson(const Project& project);
+/// Map file paths are written relative to `projectPath`'s folder (when given).
+QByteArray projectToJson(const Project& project, const QString& projectPath = {});
 
 Result<Project> readProjectFile(const QString& path);
 /// Writes atomically (QSaveFile): a failed save leaves the previous file as it was.

@@ -75,7 +75,9 @@ TEST(ProjectFile, RoundTripsEverything) {
     auto back = readProjectFile(path);
     ASSERT_TRUE(back) << back.error().toString().toStdString();
     const Project& p = back.value();
-    const Project expected = sample();
+    Project expected = sample();
+    for (LocalMap& m : expected.maps)
+        m.sourcePath = dir.filePath(m.sourcePath); // read back absolute
     EXPECT_EQ(p.name, expected.name);
     EXPECT_EQ(p.floors, expected.floors);
     EXPECT_EQ(p.maps, expected.maps);
