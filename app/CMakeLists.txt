@@ -1,4 +1,4 @@
-# The waymark executable: the command line (cli/) and, with a display, the editor window.
+# The waymark executable: the command line (cli/) and, with a display, the editor window (gui/).
 add_library(waymark_cli STATIC
     cli/cli.cpp
     cli/cli_support.cpp
@@ -9,6 +9,22 @@ add_library(waymark_cli STATIC
 target_link_libraries(waymark_cli PUBLIC waymark_io waymark_model Qt6::Core Qt6::Gui)
 waymark_defaults(waymark_cli)
 
+add_library(waymark_gui STATIC
+    gui/annotations_dock.cpp
+    gui/annotations_model.cpp
+    gui/autosaver.cpp
+    gui/gui_main.cpp
+    gui/main_window.cpp
+    gui/maps_floors_dock.cpp
+    gui/pose_editor.cpp
+    gui/project_session.cpp
+    gui/properties_dock.cpp
+    gui/recent_files.cpp
+    gui/user_prompts.cpp
+)
+target_link_libraries(waymark_gui PUBLIC waymark_map_editor waymark_io waymark_model Qt6::Widgets)
+waymark_defaults(waymark_gui)
+
 add_executable(waymark main.cpp)
-target_link_libraries(waymark PRIVATE waymark_cli)
+target_link_libraries(waymark PRIVATE waymark_cli waymark_gui)
 waymark_defaults(waymark)

@@ -1,4 +1,5 @@
 #include "cli/cli.h"
+#include "gui/gui_main.h"
 
 #include <QDir>
 #include <QFile>
@@ -14,7 +15,7 @@ int main(int argc, char** argv) {
     for (int i = 0; i < argc; ++i)
         arguments << QString::fromLocal8Bit(argv[i]);
 
-    if (waymark::cli::wantsCommandLine(arguments) || arguments.size() < 2) {
+    if (waymark::cli::wantsCommandLine(arguments)) {
         // Commands never need a display: fonts and painting work on the offscreen platform.
         qputenv("QT_QPA_PLATFORM", "offscreen");
         if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
@@ -27,8 +28,7 @@ int main(int argc, char** argv) {
         QGuiApplication app(argc, argv);
         QGuiApplication::setApplicationName(QStringLiteral("Waymark"));
         try {
-            return waymark::cli::run(
-                arguments.size() < 2 ? QStringList{arguments.value(0), QStringLiteral("--help")} : arguments);
+            return waymark::cli::run(arguments);
         } catch (const std::bad_alloc&) {
             std::fputs("waymark: out of memory (is the input far larger than expected?)\n", stderr);
         } catch (const std::exception& e) {
@@ -36,6 +36,5 @@ int main(int argc, char** argv) {
         }
         return waymark::cli::UsageOrIo;
     }
-    std::fputs("waymark: the editor window is not built yet; see waymark --help\n", stderr);
-    return waymark::cli::UsageOrIo;
+    return waymark::runGui(argc, argv);
 }

@@ -126,7 +126,8 @@ QJsonObject toJson(const LocalMap& m, const QString& projectPath) {
     const QString file = projectPath.isEmpty() || QDir::isRelativePath(m.sourcePath)
                              ? m.sourcePath
                              : relativeMapPath(projectPath, m.sourcePath);
-    QJsonObject o{{QStringLiteral("id"), m.id}, {QStringLiteral("name"), m.name}, {QStringLiteral("file"), file}};
+    QJsonObject o{
+        {QStringLiteral("id"), m.id}, {QStringLiteral("name"), m.name}, {QStringLiteral("file"), file}};
     if (!m.floorId.isEmpty())
         o.insert(QStringLiteral("floor"), m.floorId);
     if (m.floorPlacement)

@@ -23,6 +23,10 @@ Document::Document(Project project, QString filePath, QObject* parent)
 
 // Out of line: the undo stack's commands point at this document and must go first.
 Document::~Document() {
+    // The undo stack's commands point at this document and must go first; its last signals (clean
+    // state) must not reach listeners of a half-destroyed document.
+    blockSignals(true);
+    m_undoStack->disconnect(this);
     m_undoStack.reset();
 }
 
@@ -35,6 +39,11 @@ void Document::setFilePath(const QString& path) {
 
 void Document::markSaved() {
     m_undoStack->setClean();
+}
+
+void Document::markUnsaved() {
+    m_undoStack->resetClean();
+    Q_EMIT modifiedChanged(true);
 }
 
 void Document::addFloor(Floor floor) {

@@ -35,6 +35,8 @@ public:
     bool isModified() const { return !m_undoStack->isClean(); }
     /// Records the current state as the saved one.
     void markSaved();
+    /// Makes the document count as modified whatever undo does (content recovered from an autosave).
+    void markUnsaved();
 
     // --- Edits: each one undoable command -------------------------------------------------------
     void addFloor(Floor floor);

@@ -3,17 +3,29 @@ include(GoogleTest)
 
 set(WAYMARK_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
-# waymark_test(<name> SOURCES ... LIBS ...): one GoogleTest executable, each test registered with ctest.
+# waymark_test(<name> SOURCES ... LIBS ... [WIDGETS]): one GoogleTest executable, each test registered
+# with ctest. WIDGETS tests get a real QApplication (they need the X server ctest runs under).
 function(waymark_test name)
-    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+    cmake_parse_arguments(ARG "WIDGETS" "" "SOURCES;LIBS" ${ARGN})
     add_executable(${name} ${ARG_SOURCES})
+    if(ARG_WIDGETS)
+        target_link_libraries(${name} PRIVATE waymark_test_main_widgets Qt6::Widgets)
+    else()
+        target_link_libraries(${name} PRIVATE waymark_test_main_offscreen)
+    endif()
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} waymark_test_support GTest::gtest GTest::gmock)
     waymark_defaults(${name})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-# A main() that creates a QGuiApplication on the offscreen platform (fonts and painting, no display).
-add_library(waymark_test_support STATIC support/gui_test_main.cpp support/test_files.cpp)
+# Test mains: a QGuiApplication on the offscreen platform (fonts and painting, no display), or a
+# QApplication for widget tests.
+add_library(waymark_test_main_offscreen OBJECT support/gui_test_main.cpp)
+target_link_libraries(waymark_test_main_offscreen PRIVATE Qt6::Gui GTest::gtest)
+add_library(waymark_test_main_widgets OBJECT support/widget_test_main.cpp)
+target_link_libraries(waymark_test_main_widgets PRIVATE Qt6::Widgets GTest::gtest)
+
+add_library(waymark_test_support STATIC support/test_files.cpp)
 target_include_directories(waymark_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(waymark_test_support PUBLIC Qt6::Core Qt6::Gui Qt6::Test GTest::gtest)
 target_compile_definitions(waymark_test_support PUBLIC WAYMARK_TEST_DATA_DIR="${WAYMARK_TEST_DATA_DIR}"
@@ -35,6 +47,10 @@ waymark_test(waymark_cli_tests
     LIBS waymark_demo waymark_io)
 add_dependencies(waymark_cli_tests waymark)
 target_compile_definitions(waymark_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:waymark>")
+
+waymark_test(waymark_gui_tests WIDGETS
+    SOURCES gui/main_window_test.cpp gui/editing_test.cpp gui/large_map_test.cpp gui/gui_test_helpers.cpp
+    LIBS waymark_gui)
 
 # map-info checked against an independent reading of the maps (pure Python, no shared code).
 add_test(NAME map_info_independent_counts

@@ -1,0 +1,65 @@
+#include "gui_main.h"
+
+#include "main_window.h"
+
+#include "widgets/map_editor/map_view.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QTimer>
+
+#include <cstdio>
+
+namespace waymark {
+
+int runGui(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("Waymark"));
+    QApplication::setApplicationName(QStringLiteral("Waymark"));
+    QApplication::setApplicationVersion(QStringLiteral(WAYMARK_VERSION));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Waymark: maps for hospital logistics robots."));
+    parser.addHelpOption();
+    const QCommandLineOption screenshot(QStringLiteral("screenshot"),
+                                        QStringLiteral("Save a picture of the window and exit."),
+                                        QStringLiteral("png"));
+    const QCommandLineOption map(QStringLiteral("map"), QStringLiteral("Open this map (id)."),
+                                 QStringLiteral("id"));
+    const QCommandLineOption select(QStringLiteral("select"), QStringLiteral("Select this POI (name)."),
+                                    QStringLiteral("name"));
+    const QCommandLineOption topology(QStringLiteral("topology"), QStringLiteral("Show the local topology."));
+    const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size."),
+                                  QStringLiteral("WxH"), QStringLiteral("1400x900"));
+    parser.addOptions({screenshot, map, select, topology, size});
+    parser.addPositionalArgument(QStringLiteral("project"), QStringLiteral("A project to open."),
+                                 QStringLiteral("[project]"));
+    parser.process(app);
+
+    MainWindow window;
+    const QStringList wh = parser.value(size).split(QLatin1Char('x'));
+    if (wh.size() == 2)
+        window.resize(wh[0].toInt(), wh[1].toInt());
+    if (!parser.positionalArguments().isEmpty())
+        window.openProject(parser.positionalArguments().first());
+    if (parser.isSet(map))
+        window.openMap(parser.value(map));
+    if (parser.isSet(topology))
+        window.setTopologyVisible(true);
+    window.show();
+    if (parser.isSet(select))
+        if (const Poi* poi = window.document()->project().poiByName(parser.value(select)))
+            window.jumpTo({ObjectKind::Poi, poi->id});
+    if (!parser.isSet(screenshot))
+        return app.exec();
+
+    QTimer::singleShot(600, &window, [&] {
+        const bool ok = window.grab().save(parser.value(screenshot));
+        std::fprintf(ok ? stdout : stderr, "%s %s\n", ok ? "wrote" : "cannot write",
+                     qPrintable(parser.value(screenshot)));
+        app.exit(ok ? 0 : 2);
+    });
+    return app.exec();
+}
+
+} // namespace waymark

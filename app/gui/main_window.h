@@ -1,0 +1,101 @@
+#pragma once
+
+#include "user_prompts.h"
+
+#include "io/grid_image.h"
+#include "model/document.h"
+#include "widgets/map_editor/selection_model.h"
+
+#include <QMainWindow>
+
+#include <memory>
+
+class QAction;
+class QLabel;
+class QUndoView;
+
+namespace waymark {
+
+class AnnotationsDock;
+class Autosaver;
+class MapScene;
+class MapView;
+class MapsFloorsDock;
+class PropertiesDock;
+class RecentFiles;
+class ToolManager;
+
+/// The editor window: one local map in the centre, docks for maps and floors, annotations, properties
+/// and the undo history; file handling with autosave and crash recovery.
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    /// Replaces the dialogs and questions (tests).
+    void setPrompts(UserPrompts prompts) { m_prompts = std::move(prompts); }
+
+    /// Opens a project (asking first about unsaved changes and offering to recover an autosave).
+    /// On failure shows one dialog and leaves the open project as it was.
+    bool openProject(const QString& path);
+    void newProject();
+    bool save();
+    bool saveAs(const QString& path = {});
+    /// Asks about unsaved changes; false when the user cancels.
+    bool maybeSave();
+
+    void openMap(const QString& mapId);
+    void setTopologyVisible(bool visible);
+    /// Shows an object: opens its map, selects it, centres the view on it.
+    void jumpTo(const ObjectRef& ref, const QString& preferredMapId = {});
+
+    Document* document() const { return m_document.get(); }
+    MapView* mapView() const { return m_view; }
+    MapScene* mapScene() const { return m_scene.get(); }
+    SelectionModel* selection() const { return m_selection; }
+    ToolManager* tools() const { return m_tools; }
+    PropertiesDock* propertiesDock() const { return m_properties; }
+    AnnotationsDock* annotationsDock() const { return m_annotations; }
+    MapsFloorsDock* mapsFloorsDock() const { return m_mapsFloors; }
+    Autosaver* autosaver() const { return m_autosaver; }
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    void createActions();
+    void createDocks();
+    void setDocument(std::unique_ptr<Document> document);
+    void updateTitle();
+    void importMapInteractively();
+    void importMapFile(const QString& path);
+    void deleteSelection();
+    void setColorScheme(ColorScheme scheme);
+    QString lastDirectory() const;
+    void rememberDirectory(const QString& file);
+
+    UserPrompts m_prompts;
+    std::unique_ptr<Document> m_document;
+    std::unique_ptr<MapScene> m_scene;
+    SelectionModel* m_selection;
+    ToolManager* m_tools;
+    MapView* m_view;
+    MapsFloorsDock* m_mapsFloors = nullptr;
+    AnnotationsDock* m_annotations = nullptr;
+    PropertiesDock* m_properties = nullptr;
+    QUndoView* m_undoView = nullptr;
+    Autosaver* m_autosaver;
+    RecentFiles* m_recent = nullptr;
+    QLabel* m_cursorLabel;
+    QLabel* m_zoomLabel;
+    QAction* m_undo = nullptr;
+    QAction* m_redo = nullptr;
+    QAction* m_topologyToggle = nullptr;
+    ColorScheme m_scheme = ColorScheme::Map;
+};
+
+} // namespace waymark

@@ -1,0 +1,142 @@
+#include "annotation_item.h"
+
+#include "io/map_image_renderer.h"
+
+#include <QFont>
+#include <QFontMetricsF>
+#include <QPainter>
+
+#include <cmath>
+
+namespace waymark {
+
+namespace {
+constexpr double kMarkerRadiusPx = 16.0;
+} // namespace
+
+AnnotationItem::AnnotationItem(ObjectRef ref, QGraphicsItem* parent)
+    : QGraphicsItem(parent)
+    , m_ref(std::move(ref)) {
+    setFlag(ItemIgnoresTransformations);
+    setZValue(10);
+}
+
+void AnnotationItem::setHeading(double radians) {
+    if (radians == m_heading)
+        return;
+    prepareGeometryChange();
+    m_heading = radians;
+    updateGeometry();
+}
+
+void AnnotationItem::setLabel(const QString& label) {
+    if (label == m_label)
+        return;
+    prepareGeometryChange();
+    m_label = label;
+    updateGeometry();
+}
+
+void AnnotationItem::setHighlighted(bool highlighted) {
+    if (highlighted == m_highlighted)
+        return;
+    m_highlighted = highlighted;
+    setZValue(highlighted ? 20 : 10);
+    update();
+}
+
+void AnnotationItem::setWarning(const QString& warning) {
+    if (warning == m_warning)
+        return;
+    m_warning = warning;
+    setToolTip(warning);
+    update();
+}
+
+QPointF AnnotationItem::handleOffset() const {
+    return {kHandleDistancePx * std::cos(m_heading), -kHandleDistancePx * std::sin(m_heading)};
+}
+
+void AnnotationItem::updateGeometry() {
+    QFont font(QStringLiteral("DejaVu Sans"));
+    font.setPixelSize(13);
+    font.setBold(true);
+    const QRectF text =
+        QFontMetricsF(font).boundingRect(markerLabel()).translated(10, -10).adjusted(-4, -2, 4, 2);
+    const double r = kHandleDistancePx + kHandleRadiusPx + 2;
+    m_bounds = QRectF(-r, -r, 2 * r, 2 * r).united(text).united(text.translated(2, 28));
+}
+
+QRectF AnnotationItem::boundingRect() const {
+    return m_bounds;
+}
+
+QPainterPath AnnotationItem::shape() const {
+    QPainterPath path;
+    path.addEllipse(QPointF(0, 0), kMarkerRadiusPx, kMarkerRadiusPx);
+    if (m_highlighted)
+        path.addEllipse(handleOffset(), kHandleRadiusPx + 3, kHandleRadiusPx + 3);
+    return path;
+}
+
+void AnnotationItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
+    painter->setRenderHint(QPainter::Antialiasing);
+    if (m_highlighted) {
+        painter->setPen(QPen(QColor(255, 170, 0), 2.5));
+        painter->setBrush(QColor(255, 200, 0, 60));
+        painter->drawEllipse(QPointF(0, 0), kMarkerRadiusPx, kMarkerRadiusPx);
+    }
+    paintMarker(painter);
+    if (m_highlighted) {
+        const QPointF handle = handleOffset();
+        painter->setPen(QPen(QColor(255, 170, 0), 1.5, Qt::DashLine));
+        painter->drawLine(QPointF(0, 0), handle);
+        painter->setPen(QPen(Qt::white, 1.5));
+        painter->setBrush(QColor(255, 140, 0));
+        painter->drawEllipse(handle, kHandleRadiusPx, kHandleRadiusPx);
+    }
+    if (!m_warning.isEmpty()) {
+        QPolygonF triangle{QPointF(-20, -6), QPointF(-28, 8), QPointF(-12, 8)};
+        painter->setPen(QPen(Qt::white, 1));
+        painter->setBrush(QColor(220, 40, 30));
+        painter->drawPolygon(triangle);
+        painter->setPen(Qt::white);
+        QFont font(QStringLiteral("DejaVu Sans"));
+        font.setPixelSize(10);
+        font.setBold(true);
+        painter->setFont(font);
+        painter->drawText(QRectF(-28, -4, 16, 12), Qt::AlignCenter, QStringLiteral("!"));
+    }
+}
+
+PoiItem::PoiItem(const QString& poiId, QGraphicsItem* parent)
+    : AnnotationItem({ObjectKind::Poi, poiId}, parent) {
+    updateGeometry();
+}
+
+void PoiItem::paintMarker(QPainter* painter) const {
+    drawPoiMarker(*painter, QPointF(0, 0), heading(), label());
+}
+
+SwitchingNodeItem::SwitchingNodeItem(const QString& nodeId, QGraphicsItem* parent)
+    : AnnotationItem({ObjectKind::SwitchingNode, nodeId}, parent) {
+    updateGeometry();
+}
+
+void SwitchingNodeItem::setTagId(int tagId) {
+    if (tagId == m_tagId)
+        return;
+    prepareGeometryChange();
+    m_tagId = tagId;
+    updateGeometry();
+}
+
+QString SwitchingNodeItem::markerLabel() const {
+    return QStringLiteral("tag %1").arg(m_tagId);
+}
+
+void SwitchingNodeItem::paintMarker(QPainter* painter) const {
+    drawSwitchingNodeMarker(*painter, QPointF(0, 0), heading(), m_tagId);
+}
+
+} // namespace waymark

@@ -1,0 +1,217 @@
+#include "map_scene.h"
+
+#include "annotation_item.h"
+#include "grid_layer_item.h"
+#include "topology_overlay_item.h"
+
+#include "io/map_image_renderer.h"
+
+#include <QGraphicsSimpleTextItem>
+
+namespace waymark {
+
+MapScene::MapScene(Document* document, SelectionModel* selection, const QString& mapId, QObject* parent)
+    : QGraphicsScene(parent)
+    , m_document(document)
+    , m_selection(selection)
+    , m_mapId(mapId) {
+    const LocalMap* localMap = map();
+    if (localMap && localMap->grid) {
+        const OccupancyGrid& grid = *localMap->grid;
+        m_toScene = mapToImageTransform(grid, 1.0);
+        m_toMap = m_toScene.inverted();
+        m_originYaw = grid.origin().theta;
+        m_gridLayer = new GridLayerItem(localMap->grid);
+        addItem(m_gridLayer);
+        const double margin = std::max(grid.width(), grid.height()) * 0.05 + 10;
+        setSceneRect(QRectF(0, 0, grid.width(), grid.height()).adjusted(-margin, -margin, margin, margin));
+    } else {
+        auto* text = addSimpleText(
+            QStringLiteral("The map file of “%1” could not be loaded.\n%2")
+                .arg(localMap ? localMap->name : mapId, localMap ? localMap->sourcePath : QString()));
+        text->setBrush(QColor(160, 30, 30));
+        setSceneRect(QRectF(-50, -50, 600, 200));
+    }
+    m_topology = new TopologyOverlayItem;
+    m_topology->setVisible(false);
+    addItem(m_topology);
+
+    for (const Poi* poi : m_document->project().poisOnMap(mapId))
+        syncPoi(poi->id);
+    for (const SwitchingNode* node : m_document->project().switchingNodesOnMap(mapId))
+        syncSwitchingNode(node->id);
+    updateTopology();
+    onSelectionChanged();
+
+    connect(m_document, &Document::changed, this, &MapScene::onDocumentChanged);
+    connect(m_selection, &SelectionModel::selectionChanged, this, &MapScene::onSelectionChanged);
+}
+
+MapScene::~MapScene() = default;
+
+const LocalMap* MapScene::map() const {
+    return m_document->project().find<LocalMap>(m_mapId);
+}
+
+QString MapScene::refKey(const ObjectRef& ref) {
+    return QString::number(int(ref.kind)) + QLatin1Char(':') + ref.id;
+}
+
+Point2D MapScene::toMap(const QPointF& scenePos) const {
+    const QPointF p = m_toMap.map(scenePos);
+    return {p.x(), p.y()};
+}
+
+double MapScene::toSceneHeading(double mapTheta) const {
+    return mapTheta - m_originYaw;
+}
+
+double MapScene::toMapHeading(double sceneHeading) const {
+    return normalizeAngle(sceneHeading + m_originYaw);
+}
+
+double MapScene::resolution() const {
+    const LocalMap* m = map();
+    return m && m->grid ? m->grid->resolution() : 1.0;
+}
+
+std::optional<std::int8_t> MapScene::cellValueAt(const QPointF& scenePos) const {
+    const LocalMap* m = map();
+    if (!m || !m->grid)
+        return std::nullopt;
+    const auto cell = m->grid->cellAt(toMap(scenePos));
+    if (!cell)
+        return std::nullopt;
+    return m->grid->at(cell->col, cell->row);
+}
+
+std::optional<Pose2D> MapScene::poseOf(const ObjectRef& ref) const {
+    const Project& project = m_document->project();
+    if (ref.kind == ObjectKind::Poi) {
+        if (const Poi* poi = project.find<Poi>(ref.id); poi && poi->mapId == m_mapId)
+            return poi->pose;
+    } else if (ref.kind == ObjectKind::SwitchingNode) {
+        if (const SwitchingNode* node = project.find<SwitchingNode>(ref.id);
+            node && node->placements.contains(m_mapId))
+            return node->placements.value(m_mapId);
+    }
+    return std::nullopt;
+}
+
+void MapScene::resync(const ObjectRef& ref) {
+    if (ref.kind == ObjectKind::Poi)
+        syncPoi(ref.id);
+    else if (ref.kind == ObjectKind::SwitchingNode)
+        syncSwitchingNode(ref.id);
+}
+
+void MapScene::setTopologyVisible(bool visible) {
+    m_topology->setVisible(visible);
+}
+
+bool MapScene::topologyVisible() const {
+    return m_topology->isVisible();
+}
+
+void MapScene::setColorScheme(ColorScheme scheme) {
+    if (m_gridLayer)
+        m_gridLayer->setColorScheme(scheme);
+}
+
+void MapScene::updateWarning(AnnotationItem* item, const Pose2D& pose) {
+    const auto value = cellValueAt(toScene({pose.x, pose.y}));
+    QString warning;
+    if (map() && map()->grid) {
+        if (!value)
+            warning = QStringLiteral("Outside the map");
+        else if (*value == OccupancyGrid::Unknown)
+            warning = QStringLiteral("On an unknown cell: a robot cannot plan to it");
+        else if (*value != OccupancyGrid::Free)
+            warning = QStringLiteral("On an occupied cell: a robot cannot reach it");
+    }
+    item->setWarning(warning);
+}
+
+void MapScene::syncPoi(const QString& id) {
+    const ObjectRef ref{ObjectKind::Poi, id};
+    const auto pose = poseOf(ref);
+    if (!pose) {
+        removeItem(ref);
+        return;
+    }
+    auto* item = static_cast<PoiItem*>(this->item(ref));
+    if (!item) {
+        item = new PoiItem(id);
+        addItem(item);
+        m_items.insert(refKey(ref), item);
+        item->setHighlighted(m_selection->isSelected(ref));
+    }
+    item->setLabel(m_document->project().find<Poi>(id)->name);
+    item->setPos(toScene({pose->x, pose->y}));
+    item->setHeading(toSceneHeading(pose->theta));
+    updateWarning(item, *pose);
+}
+
+void MapScene::syncSwitchingNode(const QString& id) {
+    const ObjectRef ref{ObjectKind::SwitchingNode, id};
+    const auto pose = poseOf(ref);
+    if (!pose) {
+        removeItem(ref);
+        return;
+    }
+    auto* item = static_cast<SwitchingNodeItem*>(this->item(ref));
+    if (!item) {
+        item = new SwitchingNodeItem(id);
+        addItem(item);
+        m_items.insert(refKey(ref), item);
+        item->setHighlighted(m_selection->isSelected(ref));
+    }
+    item->setTagId(m_document->project().find<SwitchingNode>(id)->tagId);
+    item->setPos(toScene({pose->x, pose->y}));
+    item->setHeading(toSceneHeading(pose->theta));
+    updateWarning(item, *pose);
+}
+
+void MapScene::removeItem(const ObjectRef& ref) {
+    if (AnnotationItem* item = m_items.take(refKey(ref)))
+        delete item;
+}
+
+void MapScene::onDocumentChanged(const Change& change) {
+    switch (change.kind) {
+    case ObjectKind::Poi:
+        syncPoi(change.id);
+        break;
+    case ObjectKind::SwitchingNode:
+        if (change.type != Change::Type::PlacementChanged || change.mapId == m_mapId)
+            syncSwitchingNode(change.id);
+        break;
+    case ObjectKind::Map:
+        if (change.id == m_mapId && change.type == Change::Type::Removed)
+            Q_EMIT mapRemoved();
+        return;
+    case ObjectKind::Floor:
+    case ObjectKind::Connector:
+        return;
+    }
+    updateTopology();
+}
+
+void MapScene::onSelectionChanged() {
+    for (AnnotationItem* item : std::as_const(m_items))
+        item->setHighlighted(m_selection->isSelected(item->ref()));
+}
+
+void MapScene::updateTopology() {
+    // Local topology: every node of a map reaches every other one (DESIGN.md §1).
+    std::vector<QPointF> nodes;
+    for (AnnotationItem* item : std::as_const(m_items))
+        nodes.push_back(item->pos());
+    std::vector<QPolygonF> lines;
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+        for (std::size_t j = i + 1; j < nodes.size(); ++j)
+            lines.push_back(QPolygonF{nodes[i], nodes[j]});
+    m_topology->setPaths(std::move(lines), {});
+}
+
+} // namespace waymark

@@ -1,0 +1,84 @@
+#pragma once
+
+#include "selection_model.h"
+
+#include "io/grid_image.h"
+#include "model/document.h"
+
+#include <QGraphicsScene>
+#include <QHash>
+#include <QTransform>
+
+#include <optional>
+
+namespace waymark {
+
+class AnnotationItem;
+class GridLayerItem;
+class TopologyOverlayItem;
+
+/// The scene of one local map: its grid, one item per POI and switching node placement on it, and the
+/// local topology overlay. Scene units are cells (y down, as the map image); items follow the document's
+/// change signals one by one — nothing is rebuilt on an edit.
+class MapScene : public QGraphicsScene {
+    Q_OBJECT
+
+public:
+    MapScene(Document* document, SelectionModel* selection, const QString& mapId, QObject* parent = nullptr);
+    ~MapScene() override;
+
+    Document* document() const { return m_document; }
+    SelectionModel* selection() const { return m_selection; }
+    const QString& mapId() const { return m_mapId; }
+    const LocalMap* map() const;
+    /// Null when the map's grid could not be loaded.
+    GridLayerItem* gridLayer() const { return m_gridLayer; }
+    TopologyOverlayItem* topologyOverlay() const { return m_topology; }
+
+    AnnotationItem* item(const ObjectRef& ref) const { return m_items.value(refKey(ref)); }
+    QList<AnnotationItem*> annotationItems() const { return m_items.values(); }
+    /// The pose of an annotation on this map, from the document.
+    std::optional<Pose2D> poseOf(const ObjectRef& ref) const;
+    /// Puts an item back where the document says it is (after a cancelled preview).
+    void resync(const ObjectRef& ref);
+
+    // Map frame (metres, radians) <-> scene (cells, y down; headings counter-clockwise on screen).
+    QPointF toScene(const Point2D& p) const { return m_toScene.map(QPointF(p.x, p.y)); }
+    Point2D toMap(const QPointF& scenePos) const;
+    double toSceneHeading(double mapTheta) const;
+    double toMapHeading(double sceneHeading) const;
+    /// Metres per scene unit.
+    double resolution() const;
+    /// The cell value under a scene point, if inside the grid.
+    std::optional<std::int8_t> cellValueAt(const QPointF& scenePos) const;
+
+    void setTopologyVisible(bool visible);
+    bool topologyVisible() const;
+    void setColorScheme(ColorScheme scheme);
+
+Q_SIGNALS:
+    /// The map this scene shows was removed from the project.
+    void mapRemoved();
+
+private:
+    static QString refKey(const ObjectRef& ref);
+    void onDocumentChanged(const Change& change);
+    void onSelectionChanged();
+    void syncPoi(const QString& id);
+    void syncSwitchingNode(const QString& id);
+    void removeItem(const ObjectRef& ref);
+    void updateWarning(AnnotationItem* item, const Pose2D& pose);
+    void updateTopology();
+
+    Document* m_document;
+    SelectionModel* m_selection;
+    QString m_mapId;
+    QTransform m_toScene;
+    QTransform m_toMap;
+    double m_originYaw = 0.0;
+    GridLayerItem* m_gridLayer = nullptr;
+    TopologyOverlayItem* m_topology = nullptr;
+    QHash<QString, AnnotationItem*> m_items;
+};
+
+} // namespace waymark

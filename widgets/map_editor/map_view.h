@@ -1,0 +1,64 @@
+#pragma once
+
+#include "model/geometry.h"
+
+#include <QGraphicsView>
+
+#include <optional>
+
+namespace waymark {
+
+class MapScene;
+class ToolManager;
+
+/// The view of one local map: wheel zoom at the cursor from the whole map down to single cells, pan
+/// with the middle button or space + drag, fit; a scale bar; the cursor's cell and metric position
+/// reported for the status bar. Other mouse and key input goes to the active tool.
+class MapView : public QGraphicsView {
+    Q_OBJECT
+
+public:
+    static constexpr double kMaxPixelsPerCell = 64.0;
+
+    explicit MapView(QWidget* parent = nullptr);
+
+    void setMapScene(MapScene* scene);
+    MapScene* mapScene() const;
+    void setToolManager(ToolManager* tools);
+
+    double pixelsPerCell() const;
+    /// Zooms by `factor` keeping the scene point under `viewPos` in place.
+    void zoomBy(double factor, const QPoint& viewPos);
+    void zoomIn();
+    void zoomOut();
+    void fitMap();
+    /// Centres the view on a map-frame point.
+    void centerOnMapPoint(const Point2D& p);
+
+Q_SIGNALS:
+    /// The cursor's place on the map: map-frame metres, the cell and its value when inside the grid.
+    void cursorMoved(const QString& description);
+    void zoomChanged(double pixelsPerCell);
+
+protected:
+    void wheelEvent(QWheelEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void keyReleaseEvent(QKeyEvent* event) override;
+    void leaveEvent(QEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+    void drawForeground(QPainter* painter, const QRectF& rect) override;
+
+private:
+    void reportCursor(const QPoint& viewPos);
+    double minPixelsPerCell() const;
+
+    ToolManager* m_tools = nullptr;
+    bool m_spaceHeld = false;
+    bool m_keepFitted = false; ///< refit on resize until the user zooms or pans
+    std::optional<QPoint> m_panFrom;
+};
+
+} // namespace waymark
