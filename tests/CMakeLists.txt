@@ -15,7 +15,8 @@ function(waymark_test name)
     endif()
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} waymark_test_support GTest::gtest GTest::gmock)
     waymark_defaults(${name})
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+    # Discovered when ctest runs (under Xvfb), not at build time: widget tests need a display to list.
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
 # Test mains: a QGuiApplication on the offscreen platform (fonts and painting, no display), or a

@@ -2,6 +2,8 @@
 
 #include "commands.h"
 
+#include <QFileInfo>
+
 #include <cstdio>
 
 namespace waymark::cli {
@@ -51,8 +53,12 @@ bool wantsCommandLine(const QStringList& arguments) {
     if (arguments.size() < 2)
         return false;
     const QString& first = arguments.at(1);
-    return findCommand(first) || first == QLatin1String("--help") || first == QLatin1String("-h") ||
-           first == QLatin1String("--version") || first == QLatin1String("-v");
+    if (findCommand(first) || first == QLatin1String("--help") || first == QLatin1String("-h") ||
+        first == QLatin1String("--version") || first == QLatin1String("-v"))
+        return true;
+    // Anything else that is neither an option of the window nor a project to open is a mistyped command.
+    return !first.startsWith(QLatin1Char('-')) && !first.endsWith(QLatin1String(".waymark")) &&
+           !QFileInfo::exists(first);
 }
 
 int run(const QStringList& arguments) {

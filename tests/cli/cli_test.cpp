@@ -72,6 +72,12 @@ TEST(Cli, UsageErrorsExitTwo) {
     EXPECT_TRUE(missing.err.contains(QStringLiteral("no such file")));
 }
 
+TEST(Cli, TheEditorWithoutADisplaySaysSo) {
+    const CliRun r = runWaymark({});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains(QStringLiteral("needs a display"))) << r.err.toStdString();
+}
+
 TEST(Cli, MapInfoJson) {
     const CliRun r = runWaymark({QStringLiteral("map-info"),
                                  test::dataPath(QStringLiteral("maps/nav2/turtlebot3_world.yaml")),
