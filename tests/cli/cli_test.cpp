@@ -28,6 +28,7 @@ CliRun runWaymark(const QStringList& args) {
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.remove(QStringLiteral("DISPLAY"));
     env.remove(QStringLiteral("WAYLAND_DISPLAY"));
+    env.remove(QStringLiteral("QT_QPA_PLATFORM")); // the test process itself runs offscreen
     p.setProcessEnvironment(env);
     p.start(QStringLiteral(WAYMARK_CLI), args);
     if (!p.waitForFinished(120000))
