@@ -86,7 +86,8 @@ void Document::removeAll(const std::vector<std::pair<ObjectKind, QString>>& obje
     m_undoStack->endMacro();
 }
 
-bool Document::setProperty(ObjectKind kind, const QString& id, Property property, const QVariant& value) {
+bool Document::setProperty(ObjectKind kind, const QString& id, Property property, const QVariant& value,
+                           const QString& text) {
     const auto oldValue = readProperty(*m_project, kind, id, property);
     if (!oldValue)
         return false;
@@ -97,11 +98,15 @@ bool Document::setProperty(ObjectKind kind, const QString& id, Property property
     writeProperty(*m_project, kind, id, property, *oldValue);
     if (normalized == *oldValue)
         return true;
-    m_undoStack->push(new SetPropertyCommand(this, kind, id, property, *oldValue, normalized));
+    auto* command = new SetPropertyCommand(this, kind, id, property, *oldValue, normalized);
+    if (!text.isEmpty())
+        command->setText(text);
+    m_undoStack->push(command);
     return true;
 }
 
-bool Document::setPlacement(const QString& nodeId, const QString& mapId, std::optional<Pose2D> pose) {
+bool Document::setPlacement(const QString& nodeId, const QString& mapId, std::optional<Pose2D> pose,
+                            const QString& text) {
     const SwitchingNode* node = m_project->find<SwitchingNode>(nodeId);
     if (!node || (pose && !m_project->find<LocalMap>(mapId)))
         return false;
@@ -115,7 +120,10 @@ bool Document::setPlacement(const QString& nodeId, const QString& mapId, std::op
         oldPose = node->placements.value(mapId);
     if (oldPose == pose)
         return true;
-    m_undoStack->push(new SetPlacementCommand(this, nodeId, mapId, oldPose, pose));
+    auto* command = new SetPlacementCommand(this, nodeId, mapId, oldPose, pose);
+    if (!text.isEmpty())
+        command->setText(text);
+    m_undoStack->push(command);
     return true;
 }
 

@@ -50,10 +50,13 @@ public:
     /// Removes several objects as one undo step.
     void removeAll(const std::vector<std::pair<ObjectKind, QString>>& objects);
     /// Returns false (nothing pushed) when the property does not apply or the value is invalid.
-    /// Setting the value an object already has pushes nothing and returns true.
-    bool setProperty(ObjectKind kind, const QString& id, Property property, const QVariant& value);
+    /// Setting the value an object already has pushes nothing and returns true. `text` names the step
+    /// in the undo history when the default ("Rename…", "Move…", "Change…") does not fit.
+    bool setProperty(ObjectKind kind, const QString& id, Property property, const QVariant& value,
+                     const QString& text = {});
     /// Adds, moves or (with nullopt) removes the placement of a switching node on a map.
-    bool setPlacement(const QString& nodeId, const QString& mapId, std::optional<Pose2D> pose);
+    bool setPlacement(const QString& nodeId, const QString& mapId, std::optional<Pose2D> pose,
+                      const QString& text = {});
     /// A fresh id for a new object: "poi-7", "sn-3", ...
     QString newId(ObjectKind kind) const;
 

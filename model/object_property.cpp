@@ -332,7 +332,7 @@ QString displayName(Property property) {
     case Property::Name:
         return QStringLiteral("Name");
     case Property::Pose:
-        return QStringLiteral("Pose");
+        return QStringLiteral("Pose (m, m, °)");
     case Property::MapId:
         return QStringLiteral("Map");
     case Property::Category:
@@ -356,7 +356,7 @@ QString displayName(Property property) {
     case Property::SourcePath:
         return QStringLiteral("Map file");
     case Property::FloorPlacement:
-        return QStringLiteral("Placement on floor");
+        return QStringLiteral("Placement on floor (m, m, °)");
     case Property::Order:
         return QStringLiteral("Order");
     case Property::ElevationM:

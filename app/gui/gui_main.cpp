@@ -38,7 +38,10 @@ int runGui(int argc, char** argv) {
     const QCommandLineOption topology(QStringLiteral("topology"), QStringLiteral("Show the local topology."));
     const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size."),
                                   QStringLiteral("WxH"), QStringLiteral("1400x900"));
-    parser.addOptions({screenshot, map, select, topology, size});
+    const QCommandLineOption colors(QStringLiteral("colors"),
+                                    QStringLiteral("Colour scheme: map, high-contrast or costmap."),
+                                    QStringLiteral("scheme"));
+    parser.addOptions({screenshot, map, select, topology, size, colors});
     parser.addPositionalArgument(QStringLiteral("project"), QStringLiteral("A project to open."),
                                  QStringLiteral("[project]"));
     parser.process(app);
@@ -53,6 +56,9 @@ int runGui(int argc, char** argv) {
         window.openMap(parser.value(map));
     if (parser.isSet(topology))
         window.setTopologyVisible(true);
+    if (parser.isSet(colors))
+        if (const auto scheme = colorSchemeFromString(parser.value(colors)))
+            window.setColorScheme(*scheme);
     window.show();
     if (parser.isSet(select))
         if (const Poi* poi = window.document()->project().poiByName(parser.value(select)))

@@ -215,10 +215,15 @@ void MainWindow::setDocument(std::unique_ptr<Document> document) {
     m_redo->setEnabled(stack->canRedo());
     connect(stack, &QUndoStack::canUndoChanged, m_undo, &QAction::setEnabled);
     connect(stack, &QUndoStack::canRedoChanged, m_redo, &QAction::setEnabled);
-    connect(stack, &QUndoStack::undoTextChanged, this,
-            [this](const QString& t) { m_undo->setText(QStringLiteral("&Undo %1").arg(t)); });
-    connect(stack, &QUndoStack::redoTextChanged, this,
-            [this](const QString& t) { m_redo->setText(QStringLiteral("&Redo %1").arg(t)); });
+    // The step goes into the tooltip and status tip: a changing text would make the toolbar jump.
+    connect(stack, &QUndoStack::undoTextChanged, this, [this](const QString& t) {
+        m_undo->setToolTip(t.isEmpty() ? QStringLiteral("Undo") : QStringLiteral("Undo %1").arg(t));
+        m_undo->setStatusTip(m_undo->toolTip());
+    });
+    connect(stack, &QUndoStack::redoTextChanged, this, [this](const QString& t) {
+        m_redo->setToolTip(t.isEmpty() ? QStringLiteral("Redo") : QStringLiteral("Redo %1").arg(t));
+        m_redo->setStatusTip(m_redo->toolTip());
+    });
     connect(m_document.get(), &Document::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_document.get(), &Document::filePathChanged, this, &MainWindow::updateTitle);
     updateTitle();
@@ -426,6 +431,9 @@ void MainWindow::deleteSelection() {
 
 void MainWindow::setColorScheme(ColorScheme scheme) {
     m_scheme = scheme;
+    for (QAction* a : findChildren<QAction*>())
+        if (a->isCheckable() && a->actionGroup() && a->data().isValid() && a->data().toInt() == int(scheme))
+            a->setChecked(true);
     if (m_scene)
         m_scene->setColorScheme(scheme);
 }

@@ -48,6 +48,7 @@ public:
 
     void openMap(const QString& mapId);
     void setTopologyVisible(bool visible);
+    void setColorScheme(ColorScheme scheme);
     /// Shows an object: opens its map, selects it, centres the view on it.
     void jumpTo(const ObjectRef& ref, const QString& preferredMapId = {});
 
@@ -74,7 +75,6 @@ private:
     void importMapInteractively();
     void importMapFile(const QString& path);
     void deleteSelection();
-    void setColorScheme(ColorScheme scheme);
     QString lastDirectory() const;
     void rememberDirectory(const QString& file);
 

@@ -23,8 +23,8 @@ QDoubleSpinBox* spinBox(const QString& suffix, double range, int decimals, QWidg
 
 PoseEditor::PoseEditor(QWidget* parent)
     : QWidget(parent)
-    , m_x(spinBox(QStringLiteral(" m"), 99999, 3, this))
-    , m_y(spinBox(QStringLiteral(" m"), 99999, 3, this))
+    , m_x(spinBox(QString(), 99999, 3, this))
+    , m_y(spinBox(QString(), 99999, 3, this))
     , m_thetaDeg(spinBox(QStringLiteral("°"), 180, 1, this)) {
     m_x->setObjectName(QStringLiteral("x"));
     m_y->setObjectName(QStringLiteral("y"));

@@ -91,8 +91,13 @@ TEST_F(EditingTest, MoveAndRotateThenUndoAndRedo) {
     ASSERT_TRUE(item && item->isHighlighted());
     const QPoint handle = window->mapView()->mapFromScene(item->pos()) + item->handleOffset().toPoint();
     const QPoint centre = window->mapView()->mapFromScene(item->pos());
+    const QRect around(centre - QPoint(45, 45), QSize(90, 90));
+    const QImage before = window->mapView()->viewport()->grab(around).toImage();
     drag(handle, centre + QPoint(80, -3), Qt::ShiftModifier);
     EXPECT_NEAR(waitingRoom().pose.theta, 0.0, 1e-9); // snapped to 0°
+    // What is on screen turned too (the item's cached pixmap was refreshed).
+    EXPECT_NE(window->mapView()->viewport()->grab(around).toImage(), before);
+    EXPECT_EQ(window->document()->undoStack()->undoText(), QStringLiteral("Turn annotation"));
     EXPECT_EQ(waitingRoom().pose.x, moved.pose.x);
 
     QUndoStack* undo = window->document()->undoStack();

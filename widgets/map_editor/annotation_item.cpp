@@ -19,6 +19,15 @@ AnnotationItem::AnnotationItem(ObjectRef ref, QGraphicsItem* parent)
     , m_ref(std::move(ref)) {
     setFlag(ItemIgnoresTransformations);
     setZValue(10);
+    // Markers are drawn once into a pixmap and blitted on every frame after that.
+    setCacheMode(DeviceCoordinateCache);
+}
+
+void AnnotationItem::setCompact(bool compact) {
+    if (compact == m_compact)
+        return;
+    m_compact = compact;
+    update();
 }
 
 void AnnotationItem::setHeading(double radians) {
@@ -27,6 +36,7 @@ void AnnotationItem::setHeading(double radians) {
     prepareGeometryChange();
     m_heading = radians;
     updateGeometry();
+    update(); // also refreshes the cached pixmap
 }
 
 void AnnotationItem::setLabel(const QString& label) {
@@ -35,6 +45,7 @@ void AnnotationItem::setLabel(const QString& label) {
     prepareGeometryChange();
     m_label = label;
     updateGeometry();
+    update();
 }
 
 void AnnotationItem::setHighlighted(bool highlighted) {
@@ -81,6 +92,15 @@ QPainterPath AnnotationItem::shape() const {
 
 void AnnotationItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
     painter->setRenderHint(QPainter::Antialiasing);
+    if (m_compact && !m_highlighted) {
+        const QColor colour = m_ref.kind == ObjectKind::Poi ? QColor(0, 122, 204) : QColor(230, 120, 0);
+        painter->setPen(QPen(colour, 2));
+        painter->drawLine(QPointF(0, 0), QPointF(9 * std::cos(m_heading), -9 * std::sin(m_heading)));
+        painter->setPen(QPen(Qt::white, 1));
+        painter->setBrush(m_warning.isEmpty() ? colour : QColor(220, 40, 30));
+        painter->drawEllipse(QPointF(0, 0), 4, 4);
+        return;
+    }
     if (m_highlighted) {
         painter->setPen(QPen(QColor(255, 170, 0), 2.5));
         painter->setBrush(QColor(255, 200, 0, 60));
@@ -129,6 +149,7 @@ void SwitchingNodeItem::setTagId(int tagId) {
     prepareGeometryChange();
     m_tagId = tagId;
     updateGeometry();
+    update();
 }
 
 QString SwitchingNodeItem::markerLabel() const {

@@ -30,6 +30,11 @@ public:
     void setWarning(const QString& warning);
     const QString& warning() const { return m_warning; }
 
+    /// Compact items draw a small dot with a heading tick and no label: used when so many annotations are
+    /// in view that labels would only cover each other (and cost frame time).
+    void setCompact(bool compact);
+    bool isCompact() const { return m_compact; }
+
     /// Where the heading handle is, in item (device pixel) coordinates.
     QPointF handleOffset() const;
 
@@ -48,6 +53,7 @@ private:
     double m_heading = 0.0;
     QString m_label;
     bool m_highlighted = false;
+    bool m_compact = false;
     QString m_warning;
     QRectF m_bounds;
 };

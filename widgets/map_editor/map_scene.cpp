@@ -105,8 +105,14 @@ void MapScene::resync(const ObjectRef& ref) {
         syncSwitchingNode(ref.id);
 }
 
+void MapScene::setCompactAnnotations(bool compact) {
+    for (AnnotationItem* item : std::as_const(m_items))
+        item->setCompact(compact);
+}
+
 void MapScene::setTopologyVisible(bool visible) {
     m_topology->setVisible(visible);
+    updateTopology();
 }
 
 bool MapScene::topologyVisible() const {
@@ -203,6 +209,11 @@ void MapScene::onSelectionChanged() {
 }
 
 void MapScene::updateTopology() {
+    // Kept only while shown: a map with thousands of nodes has millions of pairs.
+    if (!m_topology->isVisible()) {
+        m_topology->setPaths({}, {});
+        return;
+    }
     // Local topology: every node of a map reaches every other one (DESIGN.md §1).
     std::vector<QPointF> nodes;
     for (AnnotationItem* item : std::as_const(m_items))

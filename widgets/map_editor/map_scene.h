@@ -52,6 +52,8 @@ public:
     /// The cell value under a scene point, if inside the grid.
     std::optional<std::int8_t> cellValueAt(const QPointF& scenePos) const;
 
+    /// Compact markers (no labels) for every annotation, or full ones.
+    void setCompactAnnotations(bool compact);
     void setTopologyVisible(bool visible);
     bool topologyVisible() const;
     void setColorScheme(ColorScheme scheme);

@@ -28,12 +28,27 @@ MapView::MapView(QWidget* parent)
     // The grid layer caches its own tiles; caching the whole background would copy the map per frame.
     setCacheMode(QGraphicsView::CacheNone);
     setOptimizationFlag(QGraphicsView::DontSavePainterState);
+    connect(horizontalScrollBar(), &QScrollBar::valueChanged, this, &MapView::updateAnnotationDetail);
+    connect(verticalScrollBar(), &QScrollBar::valueChanged, this, &MapView::updateAnnotationDetail);
+    connect(this, &MapView::zoomChanged, this, &MapView::updateAnnotationDetail);
+}
+
+void MapView::updateAnnotationDetail() {
+    MapScene* s = mapScene();
+    if (!s)
+        return;
+    const QRectF visible = mapToScene(viewport()->rect()).boundingRect();
+    int inView = 0;
+    for (QGraphicsItem* item : s->items(visible, Qt::IntersectsItemBoundingRect, Qt::AscendingOrder))
+        inView += item->flags().testFlag(QGraphicsItem::ItemIgnoresTransformations);
+    s->setCompactAnnotations(inView > kMaxLabelledAnnotations);
 }
 
 void MapView::setMapScene(MapScene* scene) {
     setScene(scene);
     if (scene)
         fitMap();
+    updateAnnotationDetail();
     viewport()->update();
 }
 

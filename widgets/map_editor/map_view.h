@@ -19,6 +19,7 @@ class MapView : public QGraphicsView {
 
 public:
     static constexpr double kMaxPixelsPerCell = 64.0;
+    static constexpr int kMaxLabelledAnnotations = 150;
 
     explicit MapView(QWidget* parent = nullptr);
 
@@ -53,6 +54,8 @@ protected:
 
 private:
     void reportCursor(const QPoint& viewPos);
+    /// Labels when few annotations are in view, compact markers when many are.
+    void updateAnnotationDetail();
     double minPixelsPerCell() const;
 
     ToolManager* m_tools = nullptr;

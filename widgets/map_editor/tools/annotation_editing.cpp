@@ -14,12 +14,15 @@ bool commitPoses(Document* document, const QString& mapId,
     if (several)
         document->undoStack()->beginMacro(text);
     bool ok = true;
+    // A single step carries the text itself; several are named by their macro.
+    const QString stepText = several ? QString() : text;
     for (const auto& [ref, pose] : poses) {
         if (ref.kind == ObjectKind::Poi)
-            ok = document->setProperty(ObjectKind::Poi, ref.id, Property::Pose, QVariant::fromValue(pose)) &&
+            ok = document->setProperty(ObjectKind::Poi, ref.id, Property::Pose, QVariant::fromValue(pose),
+                                       stepText) &&
                  ok;
         else if (ref.kind == ObjectKind::SwitchingNode)
-            ok = document->setPlacement(ref.id, mapId, pose) && ok;
+            ok = document->setPlacement(ref.id, mapId, pose, stepText) && ok;
     }
     if (several)
         document->undoStack()->endMacro();

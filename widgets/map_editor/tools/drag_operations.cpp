@@ -91,7 +91,7 @@ void RotateDrag::finish(const QPointF& scenePos, bool snap) {
     m_scene = nullptr;
     if (theta && pose)
         commitPoses(scene->document(), scene->mapId(), {{m_ref, Pose2D{pose->x, pose->y, *theta}}},
-                    QStringLiteral("Rotate annotation"));
+                    QStringLiteral("Turn annotation"));
 }
 
 void RotateDrag::cancel() {

@@ -1,0 +1,161 @@
+// The editor's responsiveness (issue #3): opening the demo project up to the first painted map, and the
+// frame time of panning and zooming a 10000 x 10000 map carrying 5000 annotations. Run under Xvfb:
+//   xvfb-run -a build/bench/waymark_editor_bench
+#include "app/gui/main_window.h"
+#include "widgets/map_editor/map_scene.h"
+#include "widgets/map_editor/map_view.h"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QRandomGenerator>
+#include <QScrollBar>
+#include <QStandardPaths>
+#include <QTest>
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+using namespace waymark;
+
+namespace {
+
+void reportPercentiles(benchmark::State& state, std::vector<double> ms) {
+    if (ms.empty())
+        return;
+    std::sort(ms.begin(), ms.end());
+    state.counters["median_ms"] = ms[ms.size() / 2];
+    state.counters["p95_ms"] = ms[std::min(ms.size() - 1, ms.size() * 95 / 100)];
+    state.counters["max_ms"] = ms.back();
+}
+
+void BM_OpenDemoAndShowFirstMap(benchmark::State& state) {
+    std::vector<double> ms;
+    for (auto _ : state) {
+        QElapsedTimer timer;
+        timer.start();
+        MainWindow window;
+        window.openProject(QStringLiteral(WAYMARK_SOURCE_DIR "/resources/demo/bispebjerg.waymark"));
+        window.show();
+        if (!QTest::qWaitForWindowExposed(&window))
+            state.SkipWithError("the window was never shown");
+        window.mapView()->viewport()->repaint();
+        ms.push_back(timer.nsecsElapsed() / 1e6);
+        state.SetIterationTime(ms.back() / 1e3);
+    }
+    reportPercentiles(state, ms);
+}
+
+/// The big map, its scene and a 1400 x 900 view, built once.
+struct BigMapFixture {
+    Document document;
+    SelectionModel selection;
+    std::unique_ptr<MapScene> scene;
+    MapView view;
+
+    BigMapFixture()
+        : document(makeProject(), QString()) {
+        selection.setDocument(&document);
+        scene = std::make_unique<MapScene>(&document, &selection, QStringLiteral("campus"));
+        view.resize(1400, 900);
+        view.setMapScene(scene.get());
+        view.show();
+        if (!QTest::qWaitForWindowExposed(&view))
+            std::fputs("the view was never shown\n", stderr);
+    }
+
+    static Project makeProject() {
+        const int n = 10000;
+        auto grid = std::make_shared<OccupancyGrid>(n, n, 0.05, Pose2D{}, OccupancyGrid::Free);
+        for (int row = 0; row < n; ++row) {
+            std::int8_t* cells = grid->row(row);
+            for (int col = 0; col < n; ++col)
+                if (row % 120 < 3 || col % 90 < 3)
+                    cells[col] = OccupancyGrid::Occupied;
+                else if ((row / 900 + col / 700) % 5 == 0)
+                    cells[col] = OccupancyGrid::Unknown;
+        }
+        Project project;
+        project.maps = {LocalMap{
+            QStringLiteral("campus"), QStringLiteral("Campus"), {}, QStringLiteral("c.yaml"), grid, {}}};
+        QRandomGenerator rng(7);
+        for (int i = 0; i < 5000; ++i) {
+            Poi poi;
+            poi.id = QStringLiteral("poi-%1").arg(i);
+            poi.name = QStringLiteral("Room %1").arg(i);
+            poi.mapId = QStringLiteral("campus");
+            poi.pose = {rng.bounded(500.0), rng.bounded(500.0), rng.bounded(6.28)};
+            project.pois.push_back(poi);
+        }
+        return project;
+    }
+};
+
+BigMapFixture& bigMap() {
+    static BigMapFixture fixture;
+    return fixture;
+}
+
+void BM_PanFrame(benchmark::State& state) {
+    BigMapFixture& f = bigMap();
+    f.view.fitMap();
+    // Zoomed in to state.range(0) / 10 pixels per cell.
+    f.view.zoomBy(state.range(0) / 10.0 / f.view.pixelsPerCell(), f.view.viewport()->rect().center());
+    std::vector<double> ms;
+    int step = 0;
+    for (auto _ : state) {
+        QScrollBar* h = f.view.horizontalScrollBar();
+        QScrollBar* v = f.view.verticalScrollBar();
+        h->setValue(h->value() + ((step / 40) % 2 ? -37 : 37));
+        v->setValue(v->value() + ((step / 25) % 2 ? -23 : 23));
+        ++step;
+        QElapsedTimer timer;
+        timer.start();
+        f.view.viewport()->repaint();
+        ms.push_back(timer.nsecsElapsed() / 1e6);
+        state.SetIterationTime(ms.back() / 1e3);
+    }
+    reportPercentiles(state, ms);
+}
+
+void BM_ZoomFrame(benchmark::State& state) {
+    BigMapFixture& f = bigMap();
+    f.view.fitMap();
+    std::vector<double> ms;
+    int step = 0;
+    for (auto _ : state) {
+        // Sweep from the whole map down to single cells and back, at the cursor.
+        const bool in = (step / 60) % 2 == 0;
+        ++step;
+        f.view.zoomBy(in ? 1.12 : 1 / 1.12, QPoint(500, 400));
+        QElapsedTimer timer;
+        timer.start();
+        f.view.viewport()->repaint();
+        ms.push_back(timer.nsecsElapsed() / 1e6);
+        state.SetIterationTime(ms.back() / 1e3);
+    }
+    reportPercentiles(state, ms);
+}
+
+} // namespace
+
+BENCHMARK(BM_OpenDemoAndShowFirstMap)->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PanFrame)
+    ->Arg(5)
+    ->Arg(20)
+    ->Arg(160)
+    ->UseManualTime()
+    ->Iterations(400)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ZoomFrame)->UseManualTime()->Iterations(480)->Unit(benchmark::kMillisecond);
+
+int main(int argc, char** argv) {
+    QStandardPaths::setTestModeEnabled(true);
+    QApplication app(argc, argv);
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
