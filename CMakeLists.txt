@@ -23,6 +23,8 @@ endif()
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGLWidgets PrintSupport Svg WebSockets Network
              Concurrent Charts Test)
 find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(Mosquitto REQUIRED IMPORTED_TARGET libmosquitto)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # Only the modules we use: plain ${OpenCV_LIBS} pulls highgui, which loads Qt5 into the process.
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs)

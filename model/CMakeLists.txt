@@ -3,6 +3,7 @@
 add_library(waymark_model STATIC
     connector.cpp
     document.cpp
+    fleet_model.cpp
     geometry.cpp
     object_property.cpp
     occupancy_grid.cpp

@@ -26,9 +26,9 @@ target_link_libraries(waymark_test_main_offscreen PRIVATE Qt6::Gui GTest::gtest)
 add_library(waymark_test_main_widgets OBJECT support/widget_test_main.cpp)
 target_link_libraries(waymark_test_main_widgets PRIVATE Qt6::Widgets GTest::gtest)
 
-add_library(waymark_test_support STATIC support/test_files.cpp)
+add_library(waymark_test_support STATIC support/test_files.cpp support/mosquitto_broker.cpp)
 target_include_directories(waymark_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(waymark_test_support PUBLIC Qt6::Core Qt6::Gui Qt6::Test GTest::gtest)
+target_link_libraries(waymark_test_support PUBLIC Qt6::Core Qt6::Gui Qt6::Network Qt6::Test GTest::gtest)
 target_compile_definitions(waymark_test_support PUBLIC WAYMARK_TEST_DATA_DIR="${WAYMARK_TEST_DATA_DIR}"
                                                        WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 waymark_defaults(waymark_test_support)
@@ -42,6 +42,10 @@ waymark_test(waymark_io_tests
     SOURCES io/pgm_image_test.cpp io/ros_map_test.cpp io/ros_map_yaml_test.cpp io/real_maps_test.cpp
             io/project_file_test.cpp io/map_image_renderer_test.cpp
     LIBS waymark_io opencv_core opencv_imgcodecs)
+
+waymark_test(waymark_live_tests
+    SOURCES live/vda5050_codec_test.cpp live/fleet_model_test.cpp live/link_server_test.cpp live/mqtt_test.cpp
+    LIBS waymark_io Qt6::WebSockets)
 
 waymark_test(waymark_cli_tests
     SOURCES cli/cli_test.cpp cli/demo_hospital_test.cpp

@@ -1,0 +1,78 @@
+#pragma once
+
+#include "link_status.h"
+
+#include "model/result.h"
+
+#include <QByteArray>
+#include <QString>
+#include <QStringList>
+
+#include <atomic>
+#include <functional>
+#include <mutex>
+#include <thread>
+
+struct mosquitto;
+struct mosquitto_message;
+
+namespace waymark {
+
+struct MqttSettings {
+    QString host = QStringLiteral("localhost");
+    int port = 1883;
+    QString clientId; ///< empty: "waymark-<pid>"
+    QString username;
+    QString password;
+    QString caFile; ///< TLS when set
+    int keepAliveS = 15;
+    /// A persistent session: messages published for our subscriptions while we were away (QoS 1) are
+    /// delivered when we are back.
+    bool persistentSession = true;
+    int reconnectMinS = 1;
+    int reconnectMaxS = 30;
+};
+
+/// A libmosquitto client. Network I/O runs on a thread of its own, which (re)connects by itself with
+/// exponential back-off — also when the broker is not there at first, which libmosquitto's own loop
+/// thread does not retry — and renews the subscriptions on every connect. Incoming messages are handed
+/// to the handler on that thread. Nothing here blocks the caller or opens a dialog.
+class MqttClient {
+public:
+    using MessageHandler = std::function<void(const QString& topic, const QByteArray& payload)>;
+
+    MqttClient(MqttSettings settings, LinkStatus& status);
+    ~MqttClient();
+    MqttClient(const MqttClient&) = delete;
+    MqttClient& operator=(const MqttClient&) = delete;
+
+    void setMessageHandler(MessageHandler handler) { m_handler = std::move(handler); }
+    /// The last will, sent by the broker if we vanish; set before start().
+    void setWill(const QString& topic, const QByteArray& payload, int qos, bool retain);
+    /// Starts connecting in the background; an error only for settings that can never work.
+    Status start();
+    void stop();
+
+    /// Remembered and renewed on reconnects.
+    void subscribe(const QString& filter, int qos);
+    bool publish(const QString& topic, const QByteArray& payload, int qos, bool retain);
+    bool isConnected() const { return m_connected.load(); }
+
+private:
+    void run();
+    static void onConnect(mosquitto*, void* self, int rc);
+    static void onDisconnect(mosquitto*, void* self, int rc);
+    static void onMessage(mosquitto*, void* self, const mosquitto_message* message);
+
+    MqttSettings m_settings;
+    LinkStatus& m_status;
+    mosquitto* m_mosq = nullptr;
+    MessageHandler m_handler;
+    std::mutex m_mutex;
+    QList<std::pair<QString, int>> m_subscriptions;
+    std::atomic<bool> m_connected{false};
+    std::atomic<bool> m_running{false};
+    std::thread m_thread;
+};
+
+} // namespace waymark
