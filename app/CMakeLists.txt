@@ -4,6 +4,7 @@ add_library(waymark_cli STATIC
     cli/cli_support.cpp
     cli/export_command.cpp
     cli/map_info_command.cpp
+    cli/monitor_command.cpp
     cli/validate_command.cpp
 )
 target_link_libraries(waymark_cli PUBLIC waymark_io waymark_model Qt6::Core Qt6::Gui)

@@ -13,6 +13,7 @@ const std::vector<Command>& commands() {
         {"map-info", "Size, resolution, origin and cell counts of a ROS map YAML", runMapInfo},
         {"validate", "Check a project: files, ids, names, annotations inside their maps", runValidate},
         {"export", "Write annotated map images and a JSON summary of a project", runExport},
+        {"monitor", "Watch a fleet over VDA 5050 (MQTT or the socket link) and report what it saw", runMonitor},
     };
     return table;
 }

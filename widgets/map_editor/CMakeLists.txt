@@ -4,6 +4,7 @@ add_library(waymark_map_editor STATIC
     grid_layer_item.cpp
     map_scene.cpp
     map_view.cpp
+    robot_item.cpp
     selection_model.cpp
     topology_overlay_item.cpp
     tools/abstract_tool.cpp

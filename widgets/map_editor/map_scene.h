@@ -9,12 +9,16 @@
 #include <QHash>
 #include <QTransform>
 
+#include <vector>
+
 #include <optional>
 
 namespace waymark {
 
 class AnnotationItem;
 class GridLayerItem;
+class RobotItem;
+struct RobotMarker;
 class TopologyOverlayItem;
 
 /// The scene of one local map: its grid, one item per POI and switching node placement on it, and the
@@ -56,6 +60,11 @@ public:
     void setCompactAnnotations(bool compact);
     void setTopologyVisible(bool visible);
     bool topologyVisible() const;
+
+    /// The live robots on this map (others are removed); items are updated in place by id.
+    void setRobots(const std::vector<RobotMarker>& robots);
+    RobotItem* robotItem(const QString& id) const { return m_robots.value(id).body; }
+    int robotCount() const { return int(m_robots.size()); }
     void setColorScheme(ColorScheme scheme);
 
 Q_SIGNALS:
@@ -81,6 +90,11 @@ private:
     GridLayerItem* m_gridLayer = nullptr;
     TopologyOverlayItem* m_topology = nullptr;
     QHash<QString, AnnotationItem*> m_items;
+    struct RobotItems {
+        RobotItem* body = nullptr;
+        QGraphicsPathItem* trail = nullptr;
+    };
+    QHash<QString, RobotItems> m_robots;
 };
 
 } // namespace waymark
