@@ -3,6 +3,8 @@
 add_library(waymark_model STATIC
     connector.cpp
     document.cpp
+    doorplate_payload.cpp
+    doorplate_template.cpp
     geometry.cpp
     object_property.cpp
     occupancy_grid.cpp
@@ -10,6 +12,9 @@ add_library(waymark_model STATIC
     project.cpp
     project_validator.cpp
     result.cpp
+    scan_range.cpp
+    vcard.cpp
+    commands/doorplate_template_commands.cpp
     commands/object_commands.cpp
     commands/set_placement_command.cpp
     commands/set_property_command.cpp

@@ -1,5 +1,6 @@
 #include "document.h"
 
+#include "commands/doorplate_template_commands.h"
 #include "commands/object_commands.h"
 #include "commands/set_placement_command.h"
 #include "commands/set_property_command.h"
@@ -124,6 +125,55 @@ QString Document::newId(ObjectKind kind) const {
         return m_project->uniqueId(QStringLiteral("connector"));
     }
     return {};
+}
+
+QString Document::addDoorplateTemplate(DoorplateTemplate t) {
+    const auto& list = m_project->doorplateTemplates;
+    const auto taken = [&](const QString& id) {
+        return std::any_of(list.begin(), list.end(), [&](const DoorplateTemplate& x) { return x.id == id; });
+    };
+    const QString base = t.id.isEmpty() ? QStringLiteral("template") : t.id;
+    t.id = base;
+    for (int n = 2; taken(t.id); ++n)
+        t.id = QStringLiteral("%1-%2").arg(base).arg(n);
+    const QString id = t.id;
+    m_undoStack->push(new AddDoorplateTemplateCommand(this, std::move(t), int(list.size())));
+    return id;
+}
+
+bool Document::setDoorplateTemplate(const DoorplateTemplate& t, const QString& what) {
+    const DoorplateTemplate* old = findDoorplateTemplate(m_project->doorplateTemplates, t.id);
+    if (!old)
+        return false;
+    if (*old != t)
+        m_undoStack->push(new EditDoorplateTemplateCommand(this, *old, t, what));
+    return true;
+}
+
+bool Document::removeDoorplateTemplate(const QString& id) {
+    if (!findDoorplateTemplate(m_project->doorplateTemplates, id))
+        return false;
+    m_undoStack->push(new RemoveDoorplateTemplateCommand(this, id));
+    return true;
+}
+
+int Document::applyDoorplateTemplate(const QString& id, std::optional<DoorplateTemplate> t, int index) {
+    auto& list = m_project->doorplateTemplates;
+    const auto it =
+        std::find_if(list.begin(), list.end(), [&](const DoorplateTemplate& x) { return x.id == id; });
+    int at = int(it - list.begin());
+    if (!t) {
+        if (it == list.end())
+            return -1;
+        list.erase(it);
+    } else if (it != list.end()) {
+        *it = std::move(*t);
+    } else {
+        at = std::clamp(index, 0, int(list.size()));
+        list.insert(list.begin() + at, std::move(*t));
+    }
+    Q_EMIT doorplateTemplatesChanged(id);
+    return at;
 }
 
 bool Document::applyProperty(ObjectKind kind, const QString& id, Property property, const QVariant& value) {

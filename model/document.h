@@ -55,16 +55,28 @@ public:
     /// A fresh id for a new object: "poi-7", "sn-3", ...
     QString newId(ObjectKind kind) const;
 
+    /// Adds a doorplate template (its id made unique among the templates); returns the id.
+    QString addDoorplateTemplate(DoorplateTemplate t);
+    /// Replaces the template with t.id. Consecutive edits of the same `what` ("code width") merge into one
+    /// undo step, so that dragging a spin box is one step. Returns false when there is no such template.
+    bool setDoorplateTemplate(const DoorplateTemplate& t, const QString& what = {});
+    bool removeDoorplateTemplate(const QString& id);
+
     // --- Primitive mutations. Only undo commands call these; each emits changed(). ----------------
     template <class T> void insertObject(int index, T object);
     template <class T> std::optional<std::pair<int, T>> takeObject(const QString& id);
     bool applyProperty(ObjectKind kind, const QString& id, Property property, const QVariant& value);
     void applyPlacement(const QString& nodeId, const QString& mapId, const std::optional<Pose2D>& pose);
+    /// Inserts (index >= 0, no template with t.id), replaces (a template with t.id exists) or, with
+    /// `t` null, removes the template `id`. Returns the index it had or has.
+    int applyDoorplateTemplate(const QString& id, std::optional<DoorplateTemplate> t, int index = -1);
 
 Q_SIGNALS:
     void changed(const waymark::Change& change);
     void modifiedChanged(bool modified);
     void filePathChanged(const QString& path);
+    /// A doorplate template was added, changed or removed.
+    void doorplateTemplatesChanged(const QString& id);
 
 private:
     std::unique_ptr<Project> m_project;

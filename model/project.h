@@ -1,6 +1,7 @@
 #pragma once
 
 #include "connector.h"
+#include "doorplate_template.h"
 #include "floor.h"
 #include "local_map.h"
 #include "poi.h"
@@ -36,6 +37,7 @@ public:
     std::vector<Poi> pois;
     std::vector<SwitchingNode> switchingNodes;
     std::vector<Connector> connectors;
+    std::vector<DoorplateTemplate> doorplateTemplates; ///< by id; empty: the built-in defaults apply
 
     template <class T> std::vector<T>& objects();
     template <class T> const std::vector<T>& objects() const {

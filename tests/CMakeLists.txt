@@ -23,6 +23,7 @@ waymark_defaults(waymark_test_support)
 waymark_test(waymark_model_tests
     SOURCES model/geometry_test.cpp model/occupancy_grid_test.cpp model/document_test.cpp
             model/object_property_test.cpp model/project_validator_test.cpp
+            model/vcard_test.cpp model/doorplate_payload_test.cpp model/doorplate_template_test.cpp
     LIBS waymark_model)
 
 waymark_test(waymark_io_tests

@@ -1,0 +1,95 @@
+#include "model/vcard.h"
+
+#include <gtest/gtest.h>
+
+using namespace waymark;
+
+TEST(VCard, EscapesTextPerRfc2426) {
+    EXPECT_EQ(escapeVCardText(QStringLiteral("a,b;c\\d")), QStringLiteral("a\\,b\\;c\\\\d"));
+    EXPECT_EQ(escapeVCardText(QStringLiteral("line 1\nline 2\r\nline 3\rline 4")),
+              QStringLiteral("line 1\\nline 2\\nline 3\\nline 4"));
+    EXPECT_EQ(escapeVCardText(QStringLiteral("Røntgen 60.1.14")), QStringLiteral("Røntgen 60.1.14"));
+    EXPECT_EQ(unescapeVCardText(QStringLiteral("a\\,b\\;c\\\\d\\ne\\Nf")), QStringLiteral("a,b;c\\d\ne\nf"));
+    for (const QString& s :
+         {QStringLiteral("\\,;\n\\\\n"), QStringLiteral("trailing\\"), QStringLiteral(",,;;")})
+        EXPECT_EQ(unescapeVCardText(escapeVCardText(s)), s) << s.toStdString();
+}
+
+TEST(VCard, WritesCrLfLinesWithEscapedValuesAndVerbatimUrls) {
+    VCard card;
+    card.add(QStringLiteral("FN"), {QStringLiteral("Ward 3, east; \"B\"")});
+    card.add(QStringLiteral("ORG"), {QStringLiteral("Hospital; main"), QStringLiteral("Lab, 2")});
+    card.add(QStringLiteral("TEL"), {QStringLiteral("+45 1234")},
+             {{QStringLiteral("TYPE"), {QStringLiteral("WORK"), QStringLiteral("VOICE")}}});
+    card.add(QStringLiteral("URL"), {QStringLiteral("https://x.example/a,b;c?q=1")});
+    EXPECT_EQ(toVCardText(card), QStringLiteral("BEGIN:VCARD\r\n"
+                                                "VERSION:3.0\r\n"
+                                                "FN:Ward 3\\, east\\; \"B\"\r\n"
+                                                "ORG:Hospital\\; main;Lab\\, 2\r\n"
+                                                "TEL;TYPE=WORK,VOICE:+45 1234\r\n"
+                                                "URL:https://x.example/a,b;c?q=1\r\n"
+                                                "END:VCARD\r\n"));
+}
+
+TEST(VCard, ParsesWhatItWrites) {
+    VCard card;
+    card.add(QStringLiteral("N"), {QStringLiteral("Røntgen; A"), {}, {}, {}, {}});
+    card.add(QStringLiteral("FN"), {QStringLiteral("Røntgen, lab\nsecond line\\")});
+    card.add(QStringLiteral("ADR"), {{}, QStringLiteral("60.1.14"), {}, {}, {}, {}, {}},
+             {{QStringLiteral("TYPE"), {QStringLiteral("WORK")}}});
+    card.add(QStringLiteral("NOTE"), {QStringLiteral("Hours: 24/7\nRing twice; then wait")});
+    card.add(QStringLiteral("X-WAYMARK-POI"), {QStringLiteral("poi-1")});
+    const auto parsed = parseVCard(toVCardText(card));
+    ASSERT_TRUE(parsed.ok()) << parsed.error().toString().toStdString();
+    EXPECT_EQ(parsed.value(), card);
+}
+
+TEST(VCard, UnfoldsAndAcceptsLfGroupsAndQuotedParameters) {
+    const auto parsed = parseVCard(QStringLiteral("begin:vcard\n"
+                                                  "VERSION:3.0\n"
+                                                  "item1.TEL;TYPE=\"work,cell\":+45\n"
+                                                  " 1234\r\n"
+                                                  "NOTE;X-P=\"a:b;c\":folded \r\n"
+                                                  "\tline\\, here\n"
+                                                  "END:VCARD\n\n"));
+    ASSERT_TRUE(parsed.ok()) << parsed.error().toString().toStdString();
+    const VCard& card = parsed.value();
+    ASSERT_EQ(card.properties.size(), 2u);
+    EXPECT_EQ(card.properties[0].name, QStringLiteral("TEL"));
+    EXPECT_EQ(card.properties[0].value(), QStringLiteral("+451234"));
+    EXPECT_EQ(card.properties[0].params.front().second, QStringList{QStringLiteral("work,cell")});
+    EXPECT_EQ(card.find(QStringLiteral("note"))->value(), QStringLiteral("folded line, here"));
+    EXPECT_EQ(card.properties[1].params.front().second, QStringList{QStringLiteral("a:b;c")});
+}
+
+TEST(VCard, ErrorsNameTheLine) {
+    struct Case {
+        QString text;
+        QString location;
+        QString message;
+    };
+    const Case cases[] = {
+        {QStringLiteral("FN:x\r\n"), QStringLiteral("line 1"), QStringLiteral("BEGIN:VCARD")},
+        {QStringLiteral("BEGIN:VCARD\r\nVERSION:2.1\r\nEND:VCARD\r\n"), QStringLiteral("line 2"),
+         QStringLiteral("version 2.1")},
+        {QStringLiteral("BEGIN:VCARD\r\nVERSION:3.0\r\nFN x\r\nEND:VCARD\r\n"), QStringLiteral("line 3"),
+         QStringLiteral("NAME:value")},
+        {QStringLiteral("BEGIN:VCARD\r\nVERSION:3.0\r\nFN:x\r\n"), QStringLiteral("line 3"),
+         QStringLiteral("missing END:VCARD")},
+        {QStringLiteral("BEGIN:VCARD\r\nFN:x\r\nEND:VCARD\r\n"), QStringLiteral("line 3"),
+         QStringLiteral("missing VERSION")},
+        {QStringLiteral("BEGIN:VCARD\r\nVERSION:3.0\r\nEND:VCARD\r\nFN:y\r\n"), QStringLiteral("line 4"),
+         QStringLiteral("after END:VCARD")},
+        {QStringLiteral("BEGIN:VCARD\r\nVERSION:3.0\r\nFN;X=\"open:x\r\nEND:VCARD\r\n"),
+         QStringLiteral("line 3"), QStringLiteral("NAME:value")},
+        {QStringLiteral("BEGIN:VCARD\r\nVERSION:3.0\r\n:nameless\r\nEND:VCARD\r\n"), QStringLiteral("line 3"),
+         QStringLiteral("property name")},
+    };
+    for (const Case& c : cases) {
+        const auto parsed = parseVCard(c.text);
+        ASSERT_FALSE(parsed.ok()) << c.text.toStdString();
+        EXPECT_EQ(parsed.error().location, c.location) << c.text.toStdString();
+        EXPECT_TRUE(parsed.error().message.contains(c.message))
+            << c.text.toStdString() << " -> " << parsed.error().message.toStdString();
+    }
+}
