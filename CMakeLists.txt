@@ -25,7 +25,12 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGLWidgets PrintSup
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # Only the modules we use: plain ${OpenCV_LIBS} pulls highgui, which loads Qt5 into the process.
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs aruco)
+# Doorplate codes: libdmtx and libqrencode encode, zxing-cpp decodes.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(libdmtx REQUIRED IMPORTED_TARGET libdmtx)
+pkg_check_modules(libqrencode REQUIRED IMPORTED_TARGET libqrencode)
+find_package(ZXing 1.4 REQUIRED)
 
 # Warnings for our own targets only; imported targets stay system headers.
 function(waymark_defaults target)

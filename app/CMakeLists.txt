@@ -2,8 +2,12 @@
 add_library(waymark_cli STATIC
     cli/cli.cpp
     cli/cli_support.cpp
+    cli/doorplates_command.cpp
     cli/export_command.cpp
     cli/map_info_command.cpp
+    cli/markers_command.cpp
+    cli/plate_report.cpp
+    cli/tag_command.cpp
     cli/validate_command.cpp
 )
 target_link_libraries(waymark_cli PUBLIC waymark_io waymark_model Qt6::Core Qt6::Gui)

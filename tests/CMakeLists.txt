@@ -41,3 +41,17 @@ target_compile_definitions(waymark_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:
 add_test(NAME map_info_independent_counts
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_map_info.py $<TARGET_FILE:waymark>
                  ${WAYMARK_TEST_DATA_DIR}/maps/nav2 ${PROJECT_SOURCE_DIR}/resources/demo/maps)
+
+# Doorplates (issue 5): payload symbols, layout, renderer outputs, verification, templates in the project.
+# The PDF tests rasterise with poppler's pdftoppm and read with the independent ZXingReader and dmtxread.
+waymark_test(waymark_doorplate_tests
+    SOURCES doorplates/doorplate_test_support.cpp doorplates/code_symbol_test.cpp
+            doorplates/doorplate_layout_test.cpp doorplates/doorplate_output_test.cpp
+            doorplates/doorplate_verifier_test.cpp doorplates/doorplate_template_json_test.cpp
+    LIBS waymark_io Qt6::Svg)
+
+waymark_test(waymark_doorplates_cli_tests
+    SOURCES cli/doorplates_cli_test.cpp doorplates/doorplate_test_support.cpp
+    LIBS waymark_io)
+add_dependencies(waymark_doorplates_cli_tests waymark)
+target_compile_definitions(waymark_doorplates_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:waymark>")

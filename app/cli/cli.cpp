@@ -11,6 +11,10 @@ const std::vector<Command>& commands() {
         {"map-info", "Size, resolution, origin and cell counts of a ROS map YAML", runMapInfo},
         {"validate", "Check a project: files, ids, names, annotations inside their maps", runValidate},
         {"export", "Write annotated map images and a JSON summary of a project", runExport},
+        {"doorplates", "Write verified doorplates (Data Matrix or QR vCards) for POIs to a PDF",
+         runDoorplates},
+        {"markers", "Write verified ArUco ceiling markers for switching nodes to a PDF", runMarkers},
+        {"tag", "Write one verified Data Matrix or QR code at exact size (PNG, SVG, PDF)", runTag},
     };
     return table;
 }

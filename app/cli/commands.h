@@ -8,5 +8,8 @@ namespace waymark::cli {
 int runMapInfo(const QStringList& args);
 int runValidate(const QStringList& args);
 int runExport(const QStringList& args);
+int runDoorplates(const QStringList& args);
+int runMarkers(const QStringList& args);
+int runTag(const QStringList& args);
 
 } // namespace waymark::cli
