@@ -5,3 +5,7 @@ add_executable(waymark_map_load_bench map_load_bench.cpp peak_memory.cpp)
 target_link_libraries(waymark_map_load_bench PRIVATE waymark_io benchmark::benchmark opencv_core opencv_imgcodecs)
 target_compile_definitions(waymark_map_load_bench PRIVATE WAYMARK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 waymark_defaults(waymark_map_load_bench)
+
+add_executable(waymark_doorplate_bench doorplate_bench.cpp)
+target_link_libraries(waymark_doorplate_bench PRIVATE waymark_io benchmark::benchmark)
+waymark_defaults(waymark_doorplate_bench)
