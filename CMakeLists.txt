@@ -41,6 +41,7 @@ endfunction()
 
 add_subdirectory(model)
 add_subdirectory(io)
+add_subdirectory(widgets/tag_designer)
 add_subdirectory(app)
 add_subdirectory(resources)
 

@@ -67,12 +67,13 @@ void paintCode(QPainter& painter, const SymbolMatrix& symbol, const QRectF& rect
     const QPointF br = toDevice.map(rectMm.bottomRight());
     const long x0 = std::lround(tl.x()), y0 = std::lround(tl.y());
     const long width = std::lround(br.x() - tl.x()), height = std::lround(br.y() - tl.y());
-    auto edgeX = [&](int i) { return int(x0 + (width * i + symbol.cols / 2) / symbol.cols); };
-    auto edgeY = [&](int i) { return int(y0 + (height * i + symbol.rows / 2) / symbol.rows); };
-    painter.resetTransform();
-    painter.setViewTransformEnabled(false);
+    auto edgeX = [&](int i) { return double(x0 + (width * i + symbol.cols / 2) / symbol.cols); };
+    auto edgeY = [&](int i) { return double(y0 + (height * i + symbol.rows / 2) / symbol.rows); };
+    // Device rectangles with whole-pixel edges, drawn through the inverse of the painter's own transform
+    // (which may hold a widget's offset in its window), so they land on exactly those pixels.
+    const QTransform toLogical = toDevice.inverted();
     for (int r = 0; r < symbol.rows; ++r) {
-        const int top = edgeY(r), h = edgeY(r + 1) - top;
+        const double top = edgeY(r), bottom = edgeY(r + 1);
         for (int c = 0; c < symbol.cols;) {
             if (!symbol.dark(r, c)) {
                 ++c;
@@ -81,7 +82,7 @@ void paintCode(QPainter& painter, const SymbolMatrix& symbol, const QRectF& rect
             const int start = c;
             while (c < symbol.cols && symbol.dark(r, c))
                 ++c;
-            painter.fillRect(QRect(edgeX(start), top, edgeX(c) - edgeX(start), h), ink);
+            painter.fillRect(toLogical.mapRect(QRectF(QPointF(edgeX(start), top), QPointF(edgeX(c), bottom))), ink);
         }
     }
     painter.restore();

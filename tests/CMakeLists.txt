@@ -55,3 +55,13 @@ waymark_test(waymark_doorplates_cli_tests
     LIBS waymark_io)
 add_dependencies(waymark_doorplates_cli_tests waymark)
 target_compile_definitions(waymark_doorplates_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:waymark>")
+
+# The doorplate designer's widget tests (a QApplication; ctest runs them under xvfb-run).
+add_executable(waymark_tag_designer_tests tag_designer/widget_test_main.cpp tag_designer/tag_designer_test.cpp
+                                          doorplates/doorplate_test_support.cpp support/test_files.cpp)
+target_include_directories(waymark_tag_designer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(waymark_tag_designer_tests PRIVATE waymark_tag_designer Qt6::Test GTest::gtest)
+target_compile_definitions(waymark_tag_designer_tests PRIVATE WAYMARK_TEST_DATA_DIR="${WAYMARK_TEST_DATA_DIR}"
+                                                              WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+waymark_defaults(waymark_tag_designer_tests)
+gtest_discover_tests(waymark_tag_designer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
