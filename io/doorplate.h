@@ -53,8 +53,9 @@ struct Doorplate {
     QString label;  ///< its name, for messages
     Symbology symbology = Symbology::DataMatrix;
     QSizeF sizeMm;
-    QByteArray payload; ///< the bytes in the code (a UTF-8 vCard); empty for an ArUco marker
-    int markerId = -1;  ///< for an ArUco marker
+    QByteArray payload;         ///< the bytes in the code (a UTF-8 vCard); empty for an ArUco marker
+    bool doorplateCard = false; ///< the payload is a doorplate vCard (not a `waymark tag`'s free text)
+    int markerId = -1;          ///< for an ArUco marker
     QString arucoDictionary;
     SymbolMatrix symbol;
     QRectF codeMm; ///< the modules, without the quiet zone

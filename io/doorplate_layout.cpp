@@ -338,6 +338,7 @@ DoorplateBatch layoutDoorplates(const Project& project, const QString& projectPa
         if (t.headerHeightMm > 0)
             plate.headerMm = QRectF(0, 0, t.widthMm, t.headerHeightMm);
         plate.payload = doorplatePayloadText(payloadForPoi(project, *poi, t.codeWidthMm)).toUtf8();
+        plate.doorplateCard = true;
         auto symbol = encodeFor(t, plate.payload);
         if (!symbol) {
             plate.errors << QStringLiteral("its payload is too large: %1").arg(symbol.error().message);

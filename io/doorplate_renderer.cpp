@@ -82,7 +82,8 @@ void paintCode(QPainter& painter, const SymbolMatrix& symbol, const QRectF& rect
             const int start = c;
             while (c < symbol.cols && symbol.dark(r, c))
                 ++c;
-            painter.fillRect(toLogical.mapRect(QRectF(QPointF(edgeX(start), top), QPointF(edgeX(c), bottom))), ink);
+            painter.fillRect(toLogical.mapRect(QRectF(QPointF(edgeX(start), top), QPointF(edgeX(c), bottom))),
+                             ink);
         }
     }
     painter.restore();

@@ -3,10 +3,13 @@
 #include "aruco_marker.h"
 #include "doorplate_renderer.h"
 
+#include "model/doorplate_payload.h"
+
 #include <QElapsedTimer>
 #include <QtConcurrent/QtConcurrentMap>
 
 #include <algorithm>
+#include <cmath>
 
 namespace waymark {
 
@@ -95,6 +98,25 @@ void verifyPlate(Doorplate& plate, const VerifyOptions& options) {
                         .arg(reader)
                         .arg(plate.payload.size())
                         .arg(options.dpi);
+        if (plate.doorplateCard) {
+            // What a robot will take from it: the POI and the width it must assume for the code.
+            const auto card = parseDoorplatePayload(QString::fromUtf8(*read));
+            if (!card) {
+                v.status = PlateVerification::Status::Failed;
+                v.message = QStringLiteral("%1, but they are not a doorplate vCard: %2")
+                                .arg(v.message, card.error().toString());
+            } else if (card.value().poiId != plate.itemId ||
+                       std::abs(card.value().widthMm - plate.codeMm.width()) > 0.01) {
+                v.status = PlateVerification::Status::Failed;
+                v.message =
+                    QStringLiteral("%1, but they name POI %2 at %3 mm; the plate is %4, its code %5 mm")
+                        .arg(v.message, card.value().poiId, formatWidthMm(card.value().widthMm), plate.itemId,
+                             formatWidthMm(plate.codeMm.width()));
+            } else {
+                v.message += QStringLiteral(" (X-WAYMARK-POI %1, X-WAYMARK-WIDTH-MM %2)")
+                                 .arg(card.value().poiId, formatWidthMm(card.value().widthMm));
+            }
+        }
     }
 }
 

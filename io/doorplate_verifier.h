@@ -23,8 +23,9 @@ struct VerifyOptions {
 QRectF verificationRegion(const Doorplate& plate);
 
 /// Renders the plate's verification region at options.dpi with the renderer that prints it, decodes the
-/// code and compares: a Data Matrix or QR must give back the payload byte for byte, an ArUco marker its id
-/// and nothing else. Sets plate.verification (status, what was read, decoding time, reading distances).
+/// code and compares: a Data Matrix or QR must give back the payload byte for byte (and a doorplate's must
+/// parse as a vCard naming its POI and the width its code is printed at), an ArUco marker its id and
+/// nothing else. Sets plate.verification (status, what was read, decoding time, reading distances).
 void verifyPlate(Doorplate& plate, const VerifyOptions& options = {});
 
 /// verifyPlate for each printable plate, on all cores.

@@ -31,7 +31,11 @@ TEST(DoorplateVerifier, DemoPlatesReadBackWithBothReaders) {
                 << toString(reader).toStdString() << ": " << p.label.toStdString() << ": "
                 << p.verification.message.toStdString();
             EXPECT_TRUE(p.verification.message.contains(
-                QStringLiteral("reads the %1 payload bytes back at 300 dpi").arg(p.payload.size())));
+                QStringLiteral(
+                    "reads the %1 payload bytes back at 300 dpi (X-WAYMARK-POI %2, X-WAYMARK-WIDTH-MM 40)")
+                    .arg(p.payload.size())
+                    .arg(p.itemId)))
+                << p.verification.message.toStdString();
             EXPECT_GT(p.verification.range.farthestM, p.verification.range.nearestM);
         }
     }
@@ -77,6 +81,15 @@ TEST(DoorplateVerifier, ACodeThatSaysSomethingElseFails) {
                                                 .arg(encoded.size())
                                                 .arg(encoded.indexOf("poi-1") + 4)))
         << plate.verification.message.toStdString();
+
+    // A card that reads back but states another width than the code is printed at would mislead a robot.
+    Doorplate resized = plates.at(2);
+    resized.codeMm.setSize(QSizeF(36, 36));
+    verifyPlate(resized);
+    EXPECT_EQ(resized.verification.status, PlateVerification::Status::Failed);
+    EXPECT_TRUE(resized.verification.message.endsWith(
+        QStringLiteral("but they name POI poi-3 at 40 mm; the plate is poi-3, its code 36 mm")))
+        << resized.verification.message.toStdString();
 
     Doorplate unprintable = plates.at(1);
     unprintable.errors << QStringLiteral("its payload is too large");
