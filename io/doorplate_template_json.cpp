@@ -7,7 +7,7 @@ namespace waymark {
 namespace {
 
 DoorplateTemplate readTemplate(JsonFields& f) {
-    DoorplateTemplate t;
+    DoorplateTemplate t = defaultDoorplateTemplate();
     t.id = f.string("id");
     t.name = f.string("name");
     auto number = [&](const char* key, double& value) { value = f.optionalNumber(key).value_or(value); };
@@ -53,6 +53,8 @@ DoorplateTemplate readTemplate(JsonFields& f) {
     if (f.failed())
         return t;
     const QJsonArray fields = f.optionalArray("fields");
+    if (f.has("fields"))
+        t.fields.clear(); // an empty list shows no text at all
     for (int i = 0; i < fields.size(); ++i) {
         const auto field = plateFieldFromString(fields.at(i).toString());
         if (!fields.at(i).isString() || !field) {

@@ -12,7 +12,8 @@
 namespace waymark {
 
 /// The project file's optional top-level "doorplate_templates": an array of templates, lengths in mm.
-/// Every key but "id" and "name" is optional and defaults to the built-in doorplate's value:
+/// Every key but "id" and "name" is optional and defaults to the built-in doorplate's value (absent
+/// "fields": the built-in doorplate's; an empty list: none):
 ///   {"id", "name", "width_mm", "height_mm", "margins_mm": [left, top, right, bottom], "header_height_mm",
 ///    "symbology": "datamatrix"|"qr"|"aruco", "code_width_mm", "code_x_mm", "code_y_mm",
 ///    "quiet_zone_modules", "datamatrix_size": "square"|"rectangle"|"24x24"..., "qr_error_correction":

@@ -30,6 +30,9 @@ public:
     QJsonArray optionalArray(const char* key);
     QJsonObject object(const char* key); ///< required
 
+    /// True when the key is there and not null.
+    bool has(const char* key) const { return present(key); }
+
     /// Records a problem of this object (not of a single field).
     void fail(const QString& message);
     QString fieldPath(const char* key) const;

@@ -82,11 +82,21 @@ TEST(DoorplateTemplateJson, OnlyIdAndNameAreRequired) {
                                        {QStringLiteral("code_width_mm"), 35}}});
     const auto read = projectFromJson(QJsonDocument(root).toJson(), QStringLiteral("p.waymark"));
     ASSERT_TRUE(read.ok());
-    DoorplateTemplate expected = DoorplateTemplate{};
+    DoorplateTemplate expected = defaultDoorplateTemplate();
     expected.id = QStringLiteral("t");
     expected.name = QStringLiteral("T");
     expected.codeWidthMm = 35;
     EXPECT_EQ(read.value().doorplateTemplates.at(0), expected);
+}
+
+TEST(DoorplateTemplateJson, AnEmptyFieldListShowsNoText) {
+    Project project = test::demoProject();
+    DoorplateTemplate bare = defaultDoorplateTemplate();
+    bare.fields.clear();
+    project.doorplateTemplates = {bare};
+    const auto read = projectFromJson(projectToJson(project), QStringLiteral("p.waymark"));
+    ASSERT_TRUE(read.ok());
+    EXPECT_TRUE(read.value().doorplateTemplates.at(0).fields.empty());
 }
 
 TEST(DoorplateTemplateJson, BadFieldsAreNamed) {
