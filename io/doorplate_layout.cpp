@@ -10,6 +10,7 @@
 #include <QFontDatabase>
 #include <QFontMetricsF>
 #include <QImage>
+#include <QtConcurrent/QtConcurrentMap>
 
 #include <algorithm>
 #include <cmath>
@@ -291,6 +292,40 @@ void layoutBody(Doorplate& plate, const DoorplateTemplate& t, const Project& pro
     }
 }
 
+Doorplate layoutPoiPlate(const Project& project, const Poi& poi, const DoorplateTemplate& t,
+                         const BatchResources& res) {
+    const TextMeasure m(res.family);
+    Doorplate plate;
+    plate.itemId = poi.id;
+    plate.label = poi.name;
+    plate.symbology = t.symbology;
+    plate.sizeMm = QSizeF(t.widthMm, t.heightMm);
+    plate.quietZoneModules = t.quietZoneModules;
+    plate.accentColor = t.accentColor;
+    if (t.headerHeightMm > 0)
+        plate.headerMm = QRectF(0, 0, t.widthMm, t.headerHeightMm);
+    plate.payload = doorplatePayloadText(payloadForPoi(project, poi, t.codeWidthMm)).toUtf8();
+    plate.doorplateCard = true;
+    auto symbol = encodeFor(t, plate.payload);
+    if (!symbol) {
+        plate.errors << QStringLiteral("its payload is too large: %1").arg(symbol.error().message);
+        return plate;
+    }
+    plate.symbol = std::move(symbol).value();
+    placeCode(plate, t);
+    if (!plate.headerMm.isEmpty()) {
+        layoutHeader(plate, t, project, poi, res, m);
+    } else if (res.logo) {
+        const double lw = t.logoHeightMm * res.logo->aspectRatio();
+        plate.logo = res.logo;
+        plate.logoMm = QRectF(t.widthMm - t.marginRightMm - lw, t.marginTopMm, lw, t.logoHeightMm);
+    }
+    layoutBody(plate, t, project, poi, m);
+    if (t.shows(PlateField::CodeCaption))
+        addCaption(plate, t, m, captionFor(plate, t.codeWidthMm));
+    return plate;
+}
+
 } // namespace
 
 QFont plateFont(const QString& family, double pt, bool bold) {
@@ -322,43 +357,14 @@ DoorplateBatch layoutDoorplates(const Project& project, const QString& projectPa
         return batch;
     const BatchResources res = loadResources(t, projectPath);
     batch.warnings = res.warnings;
-    const TextMeasure m(res.family);
-
-    for (const QString& id : poiIds) {
-        const Poi* poi = project.find<Poi>(id);
-        if (!poi)
-            continue;
-        Doorplate plate;
-        plate.itemId = poi->id;
-        plate.label = poi->name;
-        plate.symbology = t.symbology;
-        plate.sizeMm = QSizeF(t.widthMm, t.heightMm);
-        plate.quietZoneModules = t.quietZoneModules;
-        plate.accentColor = t.accentColor;
-        if (t.headerHeightMm > 0)
-            plate.headerMm = QRectF(0, 0, t.widthMm, t.headerHeightMm);
-        plate.payload = doorplatePayloadText(payloadForPoi(project, *poi, t.codeWidthMm)).toUtf8();
-        plate.doorplateCard = true;
-        auto symbol = encodeFor(t, plate.payload);
-        if (!symbol) {
-            plate.errors << QStringLiteral("its payload is too large: %1").arg(symbol.error().message);
-            batch.plates.push_back(std::move(plate));
-            continue;
-        }
-        plate.symbol = std::move(symbol).value();
-        placeCode(plate, t);
-        if (!plate.headerMm.isEmpty())
-            layoutHeader(plate, t, project, *poi, res, m);
-        else if (res.logo) {
-            const double lw = t.logoHeightMm * res.logo->aspectRatio();
-            plate.logo = res.logo;
-            plate.logoMm = QRectF(t.widthMm - t.marginRightMm - lw, t.marginTopMm, lw, t.logoHeightMm);
-        }
-        layoutBody(plate, t, project, *poi, m);
-        if (t.shows(PlateField::CodeCaption))
-            addCaption(plate, t, m, captionFor(plate, t.codeWidthMm));
-        batch.plates.push_back(std::move(plate));
-    }
+    std::vector<const Poi*> pois;
+    for (const QString& id : poiIds)
+        if (const Poi* poi = project.find<Poi>(id))
+            pois.push_back(poi);
+    // Plates are independent, and encoding a few hundred bytes with libdmtx's best encodation takes
+    // milliseconds: lay them out on all cores.
+    batch.plates = QtConcurrent::blockingMapped<std::vector<Doorplate>>(
+        pois, [&](const Poi* poi) { return layoutPoiPlate(project, *poi, t, res); });
     return batch;
 }
 
