@@ -84,10 +84,10 @@ void TagDesigner::buildUi() {
     m_templates->setMinimumContentsLength(24);
     bar->addWidget(new QLabel(tr("Template")));
     bar->addWidget(m_templates, 1);
-    auto* addMarkers = new QPushButton(tr("New"));
-    addMarkers->setToolTip(tr("Add a copy of this template to the project"));
+    auto* duplicate = new QPushButton(tr("New"));
+    duplicate->setToolTip(tr("Add a copy of this template to the project"));
     auto* remove = new QPushButton(tr("Delete"));
-    bar->addWidget(addMarkers);
+    bar->addWidget(duplicate);
     bar->addWidget(remove);
     QAction* undo = m_document->undoStack()->createUndoAction(this, tr("Undo"));
     QAction* redo = m_document->undoStack()->createRedoAction(this, tr("Redo"));
@@ -136,11 +136,11 @@ void TagDesigner::buildUi() {
     splitter->addWidget(left);
 
     m_preview = new PlatePreview;
-    m_previewArea = new QScrollArea;
-    m_previewArea->setWidget(m_preview);
-    m_previewArea->setAlignment(Qt::AlignCenter);
-    m_previewArea->setBackgroundRole(QPalette::Dark);
-    splitter->addWidget(m_previewArea);
+    auto* previewArea = new QScrollArea;
+    previewArea->setWidget(m_preview);
+    previewArea->setAlignment(Qt::AlignCenter);
+    previewArea->setBackgroundRole(QPalette::Dark);
+    splitter->addWidget(previewArea);
 
     m_editor = new TemplateEditor;
     auto* editorArea = new QScrollArea;
@@ -175,7 +175,7 @@ void TagDesigner::buildUi() {
 
     connect(m_templates, &QComboBox::activated, this,
             [this](int index) { selectTemplate(m_templates->itemData(index).toString()); });
-    connect(addMarkers, &QPushButton::clicked, this, [this] {
+    connect(duplicate, &QPushButton::clicked, this, [this] {
         DoorplateTemplate copy = m_template;
         copy.name = tr("%1 (copy)").arg(m_template.name);
         selectTemplate(m_document->addDoorplateTemplate(copy));
@@ -582,9 +582,9 @@ void TagDesigner::showCurrent() {
         m_preview->clear(tr("The plate does not fit on %1.").arg(m_paper->currentText()));
         return;
     }
-    m_sheetPage = m_currentPlate / layout.perPage;
+    const int pageIndex = m_currentPlate / layout.perPage;
     std::vector<const Doorplate*> page;
-    for (int i = m_sheetPage * layout.perPage;
+    for (int i = pageIndex * layout.perPage;
          i < int(m_batch.plates.size()) && int(page.size()) < layout.perPage; ++i)
         page.push_back(&m_batch.plates[std::size_t(i)]);
     m_preview->showSheet(layout, page);

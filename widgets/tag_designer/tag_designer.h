@@ -13,7 +13,6 @@ class QCheckBox;
 class QComboBox;
 class QLabel;
 class QPrinter;
-class QScrollArea;
 class QSpinBox;
 class QTableWidget;
 class QTimer;
@@ -97,7 +96,6 @@ private:
     DoorplateBatch m_batch;
     int m_generation = 0;   ///< bumped on every relayout; verification of an older one is dropped
     int m_currentPlate = 0; ///< in m_batch.plates
-    int m_sheetPage = 0;
 
     std::vector<Doorplate> m_verifying; ///< the copy the background verification works on
     int m_verifyingGeneration = -1;
@@ -106,7 +104,6 @@ private:
     PlatePicker* m_picker = nullptr;
     TemplateEditor* m_editor = nullptr;
     PlatePreview* m_preview = nullptr;
-    QScrollArea* m_previewArea = nullptr;
     QTableWidget* m_table = nullptr;
     QComboBox* m_templates = nullptr;
     QComboBox* m_paper = nullptr;
