@@ -27,7 +27,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(Mosquitto REQUIRED IMPORTED_TARGET libmosquitto)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # Only the modules we use: plain ${OpenCV_LIBS} pulls highgui, which loads Qt5 into the process.
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs aruco)
+# Doorplate codes: libdmtx and libqrencode encode, zxing-cpp decodes.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(libdmtx REQUIRED IMPORTED_TARGET libdmtx)
+pkg_check_modules(libqrencode REQUIRED IMPORTED_TARGET libqrencode)
+find_package(ZXing 1.4 REQUIRED)
 
 # Warnings for our own targets only; imported targets stay system headers.
 function(waymark_defaults target)
@@ -39,6 +44,7 @@ endfunction()
 add_subdirectory(model)
 add_subdirectory(io)
 add_subdirectory(widgets/map_editor)
+add_subdirectory(widgets/tag_designer)
 add_subdirectory(app)
 add_subdirectory(resources)
 

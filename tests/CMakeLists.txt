@@ -36,6 +36,7 @@ waymark_defaults(waymark_test_support)
 waymark_test(waymark_model_tests
     SOURCES model/geometry_test.cpp model/occupancy_grid_test.cpp model/document_test.cpp
             model/object_property_test.cpp model/project_validator_test.cpp
+            model/vcard_test.cpp model/doorplate_payload_test.cpp model/doorplate_template_test.cpp
     LIBS waymark_model)
 
 waymark_test(waymark_io_tests
@@ -61,3 +62,27 @@ waymark_test(waymark_gui_tests WIDGETS
 add_test(NAME map_info_independent_counts
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_map_info.py $<TARGET_FILE:waymark>
                  ${WAYMARK_TEST_DATA_DIR}/maps/nav2 ${PROJECT_SOURCE_DIR}/resources/demo/maps)
+
+# Doorplates (issue 5): payload symbols, layout, renderer outputs, verification, templates in the project.
+# The PDF tests rasterise with poppler's pdftoppm and read with the independent ZXingReader and dmtxread.
+waymark_test(waymark_doorplate_tests
+    SOURCES doorplates/doorplate_test_support.cpp doorplates/code_symbol_test.cpp
+            doorplates/doorplate_layout_test.cpp doorplates/doorplate_output_test.cpp
+            doorplates/doorplate_verifier_test.cpp doorplates/doorplate_template_json_test.cpp
+    LIBS waymark_io Qt6::Svg)
+
+waymark_test(waymark_doorplates_cli_tests
+    SOURCES cli/doorplates_cli_test.cpp doorplates/doorplate_test_support.cpp
+    LIBS waymark_io)
+add_dependencies(waymark_doorplates_cli_tests waymark)
+target_compile_definitions(waymark_doorplates_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:waymark>")
+
+# The doorplate designer's widget tests (a QApplication; ctest runs them under xvfb-run).
+add_executable(waymark_tag_designer_tests tag_designer/widget_test_main.cpp tag_designer/tag_designer_test.cpp
+                                          doorplates/doorplate_test_support.cpp support/test_files.cpp)
+target_include_directories(waymark_tag_designer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(waymark_tag_designer_tests PRIVATE waymark_tag_designer Qt6::Test GTest::gtest)
+target_compile_definitions(waymark_tag_designer_tests PRIVATE WAYMARK_TEST_DATA_DIR="${WAYMARK_TEST_DATA_DIR}"
+                                                              WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+waymark_defaults(waymark_tag_designer_tests)
+gtest_discover_tests(waymark_tag_designer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -14,6 +14,10 @@ const std::vector<Command>& commands() {
         {"validate", "Check a project: files, ids, names, annotations inside their maps", runValidate},
         {"export", "Write annotated map images and a JSON summary of a project", runExport},
         {"monitor", "Watch a fleet over VDA 5050 (MQTT or the socket link) and report what it saw", runMonitor},
+        {"doorplates", "Write verified doorplates (Data Matrix or QR vCards) for POIs to a PDF",
+         runDoorplates},
+        {"markers", "Write verified ArUco ceiling markers for switching nodes to a PDF", runMarkers},
+        {"tag", "Write one verified Data Matrix or QR code at exact size (PNG, SVG, PDF)", runTag},
     };
     return table;
 }

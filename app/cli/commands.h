@@ -9,5 +9,8 @@ int runMapInfo(const QStringList& args);
 int runValidate(const QStringList& args);
 int runExport(const QStringList& args);
 int runMonitor(const QStringList& args);
+int runDoorplates(const QStringList& args);
+int runMarkers(const QStringList& args);
+int runTag(const QStringList& args);
 
 } // namespace waymark::cli

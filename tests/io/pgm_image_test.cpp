@@ -46,7 +46,7 @@ TEST_F(PgmTest, RoundTripsAllFourVariants) {
 }
 
 TEST_F(PgmTest, SixteenBitIsBigEndian) {
-    writeFile(path("w.pgm"), QByteArray("P5 2 1 65535\n\x01\x02\xff\x00", 19));
+    writeFile(path("w.pgm"), QByteArray("P5 2 1 65535\n\x01\x02\xff\x00", 17));
     auto img = readPgmImage(path("w.pgm"));
     ASSERT_TRUE(img) << img.error().toString().toStdString();
     EXPECT_EQ(img.value().at(0, 0), 0x0102);

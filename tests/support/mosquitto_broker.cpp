@@ -24,6 +24,7 @@ MosquittoBroker::MosquittoBroker()
                                   "allow_anonymous true\n"
                                   "persistence true\n"
                                   "persistence_location %2/\n"
+                                  "autosave_on_changes true\n"
                                   "autosave_interval 1\n"
                                   "max_queued_messages 100000\n"
                                   "log_dest file %2/mosquitto.log\n")
@@ -38,7 +39,8 @@ MosquittoBroker::~MosquittoBroker() {
 
 bool MosquittoBroker::start() {
     m_process = std::make_unique<QProcess>();
-    m_process->setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    m_process->setStandardOutputFile(m_dir.filePath(QStringLiteral("stdout.log")), QIODevice::Append);
+    m_process->setStandardErrorFile(m_dir.filePath(QStringLiteral("stderr.log")), QIODevice::Append);
     m_process->start(QStringLiteral("/usr/sbin/mosquitto"),
                      {QStringLiteral("-c"), m_dir.filePath(QStringLiteral("mosquitto.conf"))});
     if (!m_process->waitForStarted(5000))
