@@ -3,6 +3,7 @@ add_library(waymark_cli STATIC
     cli/cli.cpp
     cli/cli_support.cpp
     cli/export_command.cpp
+    cli/floors_command.cpp
     cli/map_info_command.cpp
     cli/validate_command.cpp
 )

@@ -5,6 +5,8 @@ add_library(waymark_io STATIC
     json_fields.cpp
     map_image_renderer.cpp
     pgm_image.cpp
+    pressure_log.cpp
+    pressure_reference_json.cpp
     project_file.cpp
     project_summary.cpp
     ros_map.cpp

@@ -1,6 +1,7 @@
 #include "project_file.h"
 
 #include "json_fields.h"
+#include "pressure_reference_json.h"
 #include "ros_map.h"
 
 #include "model/project_validator.h"
@@ -236,6 +237,7 @@ Result<Project> projectFromJson(const QByteArray& json, const QString& path) {
     readList(fields, "pois", project.pois, readPoi);
     readList(fields, "switching_nodes", project.switchingNodes, readSwitchingNode);
     readList(fields, "connectors", project.connectors, readConnector);
+    project.pressureReference = readPressureReference(root, fields);
     if (!error.isEmpty()) {
         const int colon = error.indexOf(QStringLiteral(": "));
         return Error{path, QStringLiteral("field %1").arg(error.left(colon)), error.mid(colon + 2), {}};
@@ -261,6 +263,9 @@ QByteArray projectToJson(const Project& project) {
                      {QStringLiteral("pois"), listToJson(project.pois)},
                      {QStringLiteral("switching_nodes"), listToJson(project.switchingNodes)},
                      {QStringLiteral("connectors"), listToJson(project.connectors)}};
+    if (project.pressureReference)
+        root.insert(QStringLiteral("pressure_reference"),
+                    pressureReferenceToJson(*project.pressureReference));
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 

@@ -3,15 +3,20 @@
 add_library(waymark_model STATIC
     connector.cpp
     document.cpp
+    floor_import.cpp
+    floor_segmentation.cpp
     geometry.cpp
     object_property.cpp
     occupancy_grid.cpp
     poi.cpp
+    pressure_drift.cpp
     project.cpp
     project_validator.cpp
     result.cpp
+    vertical_localization.cpp
     commands/object_commands.cpp
     commands/set_placement_command.cpp
+    commands/set_pressure_reference_command.cpp
     commands/set_property_command.cpp
 )
 target_include_directories(waymark_model PUBLIC ${PROJECT_SOURCE_DIR})

@@ -2,6 +2,7 @@
 
 #include "commands/object_commands.h"
 #include "commands/set_placement_command.h"
+#include "commands/set_pressure_reference_command.h"
 #include "commands/set_property_command.h"
 
 #include <cmath>
@@ -110,6 +111,13 @@ bool Document::setPlacement(const QString& nodeId, const QString& mapId, std::op
     return true;
 }
 
+void Document::setPressureReference(std::optional<PressureReference> reference) {
+    if (reference == m_project->pressureReference)
+        return;
+    m_undoStack->push(
+        new SetPressureReferenceCommand(this, m_project->pressureReference, std::move(reference)));
+}
+
 QString Document::newId(ObjectKind kind) const {
     switch (kind) {
     case ObjectKind::Floor:
@@ -144,6 +152,11 @@ void Document::applyPlacement(const QString& nodeId, const QString& mapId,
         node->placements.remove(mapId);
     Q_EMIT changed(
         Change{Change::Type::PlacementChanged, ObjectKind::SwitchingNode, nodeId, std::nullopt, mapId});
+}
+
+void Document::applyPressureReference(const std::optional<PressureReference>& reference) {
+    m_project->pressureReference = reference;
+    Q_EMIT changed(Change{Change::Type::PressureReferenceChanged, ObjectKind::Floor, {}, std::nullopt, {}});
 }
 
 } // namespace waymark

@@ -52,6 +52,8 @@ public:
     bool setProperty(ObjectKind kind, const QString& id, Property property, const QVariant& value);
     /// Adds, moves or (with nullopt) removes the placement of a switching node on a map.
     bool setPlacement(const QString& nodeId, const QString& mapId, std::optional<Pose2D> pose);
+    /// Sets or (with nullopt) clears the project's pressure reference.
+    void setPressureReference(std::optional<PressureReference> reference);
     /// A fresh id for a new object: "poi-7", "sn-3", ...
     QString newId(ObjectKind kind) const;
 
@@ -60,6 +62,7 @@ public:
     template <class T> std::optional<std::pair<int, T>> takeObject(const QString& id);
     bool applyProperty(ObjectKind kind, const QString& id, Property property, const QVariant& value);
     void applyPlacement(const QString& nodeId, const QString& mapId, const std::optional<Pose2D>& pose);
+    void applyPressureReference(const std::optional<PressureReference>& reference);
 
 Q_SIGNALS:
     void changed(const waymark::Change& change);

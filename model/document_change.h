@@ -15,8 +15,9 @@ struct Change {
     enum class Type {
         Added,
         Removed,
-        Modified,         ///< `property` changed
-        PlacementChanged, ///< a switching node's placement on `mapId` was added, moved or removed
+        Modified,                 ///< `property` changed
+        PlacementChanged,         ///< a switching node's placement on `mapId` was added, moved or removed
+        PressureReferenceChanged, ///< the project's pressure reference was set or cleared (kind Floor, no id)
     };
     Type type = Type::Modified;
     ObjectKind kind = ObjectKind::Poi;

@@ -4,11 +4,13 @@
 #include "floor.h"
 #include "local_map.h"
 #include "poi.h"
+#include "pressure_reference.h"
 #include "switching_node.h"
 
 #include <QString>
 
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 namespace waymark {
@@ -36,6 +38,8 @@ public:
     std::vector<Poi> pois;
     std::vector<SwitchingNode> switchingNodes;
     std::vector<Connector> connectors;
+    /// The stationary barometer the floors' mean pressures refer to, when one was used.
+    std::optional<PressureReference> pressureReference;
 
     template <class T> std::vector<T>& objects();
     template <class T> const std::vector<T>& objects() const {

@@ -40,3 +40,8 @@ target_compile_definitions(waymark_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:
 add_test(NAME map_info_independent_counts
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_map_info.py $<TARGET_FILE:waymark>
                  ${WAYMARK_TEST_DATA_DIR}/maps/nav2 ${PROJECT_SOURCE_DIR}/resources/demo/maps)
+
+waymark_test(waymark_floors_tests
+    SOURCES floors/pressure_log_test.cpp floors/floor_segmentation_test.cpp floors/vertical_localization_test.cpp
+            floors/floor_import_test.cpp
+    LIBS waymark_sim waymark_io waymark_model)

@@ -11,6 +11,7 @@ const std::vector<Command>& commands() {
         {"map-info", "Size, resolution, origin and cell counts of a ROS map YAML", runMapInfo},
         {"validate", "Check a project: files, ids, names, annotations inside their maps", runValidate},
         {"export", "Write annotated map images and a JSON summary of a project", runExport},
+        {"floors", "Floors, their order and elevations from a barometric pressure log", runFloors},
     };
     return table;
 }

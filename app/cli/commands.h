@@ -8,5 +8,6 @@ namespace waymark::cli {
 int runMapInfo(const QStringList& args);
 int runValidate(const QStringList& args);
 int runExport(const QStringList& args);
+int runFloors(const QStringList& args);
 
 } // namespace waymark::cli

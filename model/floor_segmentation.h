@@ -1,0 +1,119 @@
+#pragma once
+
+#include "pressure_series.h"
+#include "result.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <cstddef>
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace waymark {
+
+/// How the ΔP threshold that marks transition samples is found.
+enum class ThresholdMethod {
+    /// The default: transitions are kept out of the noise estimate. The sensor's white noise is taken
+    /// from the raw signal's second differences (a constant-rate transition cancels out of them) and
+    /// scaled by the smoothing's gain; the samples it marks as transitions, with a margin, are left out
+    /// and the median and MAD of ΔP over the rest give the threshold. Plus a minimum plateau length.
+    Robust,
+    /// The thesis's rule (paper V): one global μ + kσ of ΔP over the whole log, k = 2, no minimum plateau.
+    Thesis,
+};
+
+QString toString(ThresholdMethod method);
+std::optional<ThresholdMethod> thresholdMethodFromString(const QString& text);
+
+/// The parameters of segmentPressure. Every one has a default; unset optionals take the method's default.
+struct SegmentationParameters {
+    ThresholdMethod method = ThresholdMethod::Robust;
+    /// Smoothing constants of double exponential smoothing, per sample (0 < α, γ ≤ 1). When unset they
+    /// follow from the time constants and the log's median sample interval: α = 1 − exp(−Δt/τ), so the
+    /// defaults behave alike on 1 Hz and 10 Hz logs.
+    std::optional<double> alpha;
+    std::optional<double> gamma;
+    double levelTimeConstantS = 6.0;
+    double trendTimeConstantS = 60.0;
+    /// k in "ΔP > location + k·scale": default 2 for the thesis's rule, 5 for the robust one.
+    std::optional<double> k;
+    /// ΔP never counts as a transition below this rate (hPa/s, 0.002 ≈ 1.7 cm/s vertical): keeps a
+    /// noise-free log from turning its rounding into transitions.
+    double minRateHpaPerS = 0.002;
+    /// Runs of transition samples closer than this are one transition.
+    double mergeGapS = 5.0;
+    /// Segment means closer than this are one floor visited again (≈ a third of a 3.5 m storey).
+    double sameFloorHpa = 0.12;
+    /// Floor segments shorter than this are part of the transition around them (a lift stopping on its
+    /// way, an HVAC spike); default 15 s for the robust method, 0 for the thesis's rule.
+    std::optional<double> minPlateauS;
+    /// Seconds left out at each end of a segment when averaging it (the smoothing lags the motion);
+    /// default: the level time constant.
+    std::optional<double> edgeTrimS;
+    /// Air temperature for the hypsometric equation; default the log's mean temperature, else 15 °C.
+    std::optional<double> temperatureK;
+};
+
+struct Transition {
+    std::size_t firstSample = 0; ///< first transition sample
+    std::size_t lastSample = 0;  ///< last transition sample (inclusive)
+    double startS = 0;
+    double endS = 0;
+};
+
+/// A stay on one floor between transitions.
+struct FloorSegment {
+    std::size_t firstSample = 0;
+    std::size_t lastSample = 0; ///< inclusive
+    double startS = 0;
+    double endS = 0;
+    double meanHpa = 0;
+    int floorOrder = 0; ///< the DetectedFloor it belongs to
+};
+
+struct DetectedFloor {
+    int order = 0; ///< 0 = lowest (highest pressure)
+    double meanHpa = 0;
+    double stddevHpa = 0;                         ///< of the samples averaged
+    double elevationM = 0;                        ///< above the lowest detected floor
+    double durationS = 0;                         ///< time spent on it
+    std::vector<std::pair<double, double>> spans; ///< [start, end] seconds of each visit, in time order
+};
+
+/// The result of segmenting a pressure log: the intermediate signals (for the plot a user checks), the
+/// threshold, the transitions, the segments and the floors.
+struct Segmentation {
+    SegmentationParameters parameters; ///< with every default filled in
+    double alpha = 0;
+    double gamma = 0;
+    double k = 0;
+    double minPlateauS = 0;
+    double edgeTrimS = 0;
+    double temperatureK = 0;
+    double sampleIntervalS = 0;
+    std::vector<double> smoothedHpa; ///< S_t
+    std::vector<double> deltaHpa;    ///< ΔP_t = |S_t − S_{t−1}|, deltaHpa[0] = 0
+    double noiseLocation = 0;        ///< μ (thesis) or median (robust) of ΔP
+    double noiseScale = 0;           ///< σ (thesis) or 1.4826·MAD (robust) of ΔP
+    double threshold = 0;            ///< hPa per sample
+    std::vector<Transition> transitions;
+    std::vector<FloorSegment> segments; ///< in time order
+    std::vector<DetectedFloor> floors;  ///< by order, lowest first
+    QStringList notes;                  ///< what the user should know (segments dropped as too short, ...)
+};
+
+/// Segments a pressure log into floors (DESIGN.md §4 "Floor transitions"): double exponential smoothing
+/// with S_1 = y_1, b_1 = y_2 − y_1; ΔP; transition samples above the threshold, runs closer than the merge
+/// gap joined; the spans between are floor segments, each with its mean pressure; segments whose means
+/// differ by less than sameFloorHpa are one floor (and when two such segments follow each other, what
+/// separated them was no floor change: they are joined); floors ordered by pressure; elevations by the
+/// hypsometric equation. Fails on fewer than three samples or invalid parameters.
+Result<Segmentation> segmentPressure(const PressureSeries& series,
+                                     const SegmentationParameters& parameters = {});
+
+/// Double exponential smoothing of `y` (exposed for tests and the plot).
+std::vector<double> doubleExponentialSmoothing(const std::vector<double>& y, double alpha, double gamma);
+
+} // namespace waymark

@@ -1,0 +1,199 @@
+// Reading pressure logs: the phone apps' exports as they come, units, times, and bad input.
+#include "io/pressure_log.h"
+
+#include "support/test_files.h"
+
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace waymark;
+
+namespace {
+
+Result<PressureLog> parse(const char* text) {
+    return parsePressureLog(text, QStringLiteral("log.csv"));
+}
+
+} // namespace
+
+TEST(PressureLog, ReadsAPhyphoxExport) {
+    // phyphox "Pressure" experiment, export "CSV (Comma, decimal point)".
+    auto log = parse("\"Time (s)\",\"Pressure (hPa)\"\n"
+                     "1.010822917E-2,1.012513428E3\n"
+                     "1.010458125E0,1.012506958E3\n"
+                     "2.010431458E0,1.012520874E3\n");
+    ASSERT_TRUE(log) << log.error().toString().toStdString();
+    const PressureSeries& s = log.value().series;
+    ASSERT_EQ(s.size(), 3u);
+    EXPECT_EQ(log.value().timeColumn, QStringLiteral("Time (s)"));
+    EXPECT_EQ(log.value().pressureUnit, QStringLiteral("hPa"));
+    EXPECT_DOUBLE_EQ(s.timeS[0], 0.0);
+    EXPECT_NEAR(s.timeS[2], 2.010431458 - 0.01010822917, 1e-12);
+    EXPECT_NEAR(s.pressureHpa[1], 1012.506958, 1e-9);
+    EXPECT_FALSE(s.startEpochS);
+    EXPECT_FALSE(s.hasTemperature());
+}
+
+TEST(PressureLog, ReadsAPhyphoxExportWithSemicolonsAndDecimalCommas) {
+    auto log = parse("\"Time (s)\";\"Pressure (hPa)\"\n0,0;1012,5\n1,0;1012,6\n");
+    ASSERT_TRUE(log) << log.error().toString().toStdString();
+    EXPECT_DOUBLE_EQ(log.value().series.timeS[1], 1.0);
+    EXPECT_DOUBLE_EQ(log.value().series.pressureHpa[1], 1012.6);
+}
+
+TEST(PressureLog, ReadsASensorLoggerExport) {
+    // Sensor Logger's Barometer.csv: time in nanoseconds since 1970, seconds_elapsed, relativeAltitude, hPa.
+    auto log = parse("time,seconds_elapsed,relativeAltitude,pressure\n"
+                     "1698406795123456789,0.114,0,1009.9176025390625\n"
+                     "1698406796123456789,1.114,-0.0625,1009.9252319335938\n"
+                     "1698406797123456789,2.114,0.125,1009.9047241210938\n");
+    ASSERT_TRUE(log) << log.error().toString().toStdString();
+    const PressureLog& l = log.value();
+    EXPECT_EQ(l.timeColumn, QStringLiteral("time")); // the absolute clock wins over seconds_elapsed
+    EXPECT_EQ(l.pressureColumn, QStringLiteral("pressure"));
+    EXPECT_EQ(l.timeFormat, QStringLiteral("nanoseconds since 1970"));
+    ASSERT_TRUE(l.series.startEpochS);
+    EXPECT_NEAR(*l.series.startEpochS, 1698406795.123456789, 1e-6);
+    EXPECT_NEAR(l.series.timeS[2], 2.0, 1e-6);
+    EXPECT_NEAR(l.series.pressureHpa[2], 1009.9047241210938, 1e-9);
+}
+
+TEST(PressureLog, DetectsPascalsAndKilopascalsByMagnitude) {
+    auto pa = parse("t,p\n0,101325\n1,101300\n");
+    ASSERT_TRUE(pa);
+    EXPECT_EQ(pa.value().pressureUnit, QStringLiteral("Pa"));
+    EXPECT_DOUBLE_EQ(pa.value().series.pressureHpa[0], 1013.25);
+    auto kpa = parse("timestamp,baro\n0,101.325\n1,101.3\n");
+    ASSERT_TRUE(kpa);
+    EXPECT_EQ(kpa.value().pressureUnit, QStringLiteral("kPa"));
+    EXPECT_DOUBLE_EQ(kpa.value().series.pressureHpa[1], 1013.0);
+}
+
+TEST(PressureLog, RefusesAUnitTheValuesContradict) {
+    auto log = parse("time_s,pressure (Pa)\n0,1013.2\n1,1013.1\n");
+    ASSERT_FALSE(log);
+    EXPECT_TRUE(log.error().message.contains(QStringLiteral("says Pa")))
+        << log.error().toString().toStdString();
+    EXPECT_TRUE(log.error().message.contains(QStringLiteral("hPa")));
+    auto nonsense = parse("time,pressure\n0,5\n1,6\n");
+    ASSERT_FALSE(nonsense);
+    EXPECT_TRUE(nonsense.error().message.contains(QStringLiteral("not an air pressure")));
+}
+
+TEST(PressureLog, ReadsIso8601TimestampsWithZonesAndATemperatureColumn) {
+    auto log = parse("timestamp,pressure_hpa,temperature_c\n"
+                     "2026-03-02T08:00:00Z,1013.0,21.5\n"
+                     "2026-03-02T09:00:00.5+01:00,1013.1,21.6\n" // 08:00:00.5 UTC
+                     "2026-03-02 08:00:02,1013.2,\n");
+    ASSERT_TRUE(log) << log.error().toString().toStdString();
+    const PressureSeries& s = log.value().series;
+    ASSERT_TRUE(s.startEpochS);
+    EXPECT_DOUBLE_EQ(*s.startEpochS, 1772438400.0);
+    EXPECT_DOUBLE_EQ(s.timeS[1], 0.5);
+    EXPECT_DOUBLE_EQ(s.timeS[2], 2.0);
+    ASSERT_TRUE(s.hasTemperature());
+    EXPECT_DOUBLE_EQ(s.temperatureC[1], 21.6);
+    EXPECT_TRUE(std::isnan(s.temperatureC[2]));
+}
+
+TEST(PressureLog, TakesKelvinTemperaturesByMagnitude) {
+    auto log = parse("time,pressure,temperature\n0,1013,294.15\n1,1013,294.25\n");
+    ASSERT_TRUE(log);
+    EXPECT_NEAR(log.value().series.temperatureC[0], 21.0, 1e-9);
+}
+
+TEST(PressureLog, SkipsBadRowsAndNaNsNamingTheirLines) {
+    QByteArray text = "time,pressure\n";
+    for (int i = 0; i < 50; ++i) {
+        if (i == 10)
+            text += "10,NaN\n"; // line 12
+        else if (i == 20)
+            text += "20,10x3\n"; // line 22
+        else if (i == 30)
+            text += "30\n"; // line 32
+        else if (i == 40)
+            text += "40,\n"; // line 42
+        else
+            text += QByteArray::number(i) + ",1013." + QByteArray::number(i % 10) + "\n";
+    }
+    auto log = parsePressureLog(std::string_view(text.constData(), std::size_t(text.size())),
+                                QStringLiteral("x.csv"));
+    ASSERT_TRUE(log) << log.error().toString().toStdString();
+    const PressureLog& l = log.value();
+    EXPECT_EQ(l.series.size(), 46u);
+    EXPECT_EQ(l.skippedRows, 4u);
+    const QString notes = l.notes.join(QLatin1Char('\n'));
+    EXPECT_TRUE(notes.contains(QStringLiteral("line 12: no pressure"))) << notes.toStdString();
+    EXPECT_TRUE(notes.contains(QStringLiteral("line 22: pressure “10x3” is not a number")))
+        << notes.toStdString();
+    EXPECT_TRUE(notes.contains(QStringLiteral("line 32: 1 field(s)"))) << notes.toStdString();
+    EXPECT_TRUE(notes.contains(QStringLiteral("line 42: no pressure"))) << notes.toStdString();
+}
+
+TEST(PressureLog, RefusesAFileOfMostlyBadRows) {
+    auto log = parse("time,pressure\n0,1013\n1,abc\n2,abc\n3,1013\n");
+    ASSERT_FALSE(log);
+    EXPECT_TRUE(log.error().message.contains(QStringLiteral("2 of 4 rows")));
+    EXPECT_TRUE(log.error().details.join(QLatin1Char(' ')).contains(QStringLiteral("line 3")));
+}
+
+TEST(PressureLog, SortsSlightlyUnorderedTimesAndReportsGaps) {
+    auto log = parse("time,pressure\n0,1013.0\n2,1013.2\n1,1013.1\n3,1013.3\n60,1013.4\n61,1013.5\n");
+    ASSERT_TRUE(log) << log.error().toString().toStdString();
+    const PressureSeries& s = log.value().series;
+    EXPECT_EQ(s.timeS, (std::vector<double>{0, 1, 2, 3, 60, 61}));
+    EXPECT_DOUBLE_EQ(s.pressureHpa[1], 1013.1);
+    const QString notes = log.value().notes.join(QLatin1Char('\n'));
+    EXPECT_TRUE(notes.contains(QStringLiteral("line 4: time goes back"))) << notes.toStdString();
+    EXPECT_TRUE(notes.contains(QStringLiteral("line 6: 57.0 s without samples"))) << notes.toStdString();
+}
+
+TEST(PressureLog, RefusesALargeStepBackInTime) {
+    auto log = parse("time,pressure\n100,1013\n101,1013\n102,1013\n5,1013\n6,1013\n");
+    ASSERT_FALSE(log);
+    EXPECT_EQ(log.error().location, QStringLiteral("line 5"));
+    EXPECT_TRUE(log.error().message.contains(QStringLiteral("goes back by 97")));
+}
+
+TEST(PressureLog, NamesWhatIsMissingInTheHeader) {
+    auto noPressure = parse("time,altitude\n0,1\n");
+    ASSERT_FALSE(noPressure);
+    EXPECT_TRUE(noPressure.error().message.contains(QStringLiteral("no pressure column")));
+    EXPECT_EQ(noPressure.error().location, QStringLiteral("line 1"));
+    auto noTime = parse("# exported\npressure,x\n1013,1\n");
+    ASSERT_FALSE(noTime);
+    EXPECT_TRUE(noTime.error().message.contains(QStringLiteral("no time column")));
+    EXPECT_EQ(noTime.error().location, QStringLiteral("line 2"));
+    EXPECT_FALSE(parse(""));
+    EXPECT_FALSE(parse("just one column\n1\n"));
+}
+
+TEST(PressureLog, WritesAndReadsBackEveryFormat) {
+    PressureSeries s;
+    s.startEpochS = 1772438400.0;
+    for (int i = 0; i < 100; ++i) {
+        s.timeS.push_back(i * 0.1);
+        s.pressureHpa.push_back(1012.0 + 0.001 * i);
+        s.temperatureC.push_back(20.0 + 0.01 * i);
+    }
+    QTemporaryDir dir;
+    for (PressureLogFormat f :
+         {PressureLogFormat::Waymark, PressureLogFormat::Phyphox, PressureLogFormat::SensorLogger}) {
+        const QString path = dir.filePath(QStringLiteral("log-%1.csv").arg(int(f)));
+        ASSERT_FALSE(writePressureLog(path, s, f));
+        auto back = readPressureLog(path);
+        ASSERT_TRUE(back) << back.error().toString().toStdString();
+        const PressureSeries& r = back.value().series;
+        ASSERT_EQ(r.size(), s.size());
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            EXPECT_NEAR(r.timeS[i], s.timeS[i], 1e-6);
+            EXPECT_NEAR(r.pressureHpa[i], s.pressureHpa[i], 1e-4);
+        }
+        EXPECT_EQ(r.hasTemperature(), f == PressureLogFormat::Waymark);
+        EXPECT_EQ(bool(r.startEpochS), f == PressureLogFormat::SensorLogger);
+    }
+    EXPECT_TRUE(readPressureLog(dir.filePath(QStringLiteral("missing.csv"))).error().ioFailure);
+}
