@@ -37,6 +37,7 @@ endfunction()
 add_subdirectory(model)
 add_subdirectory(io)
 add_subdirectory(sim)
+add_subdirectory(widgets/floor_stack)
 add_subdirectory(app)
 add_subdirectory(resources)
 

@@ -5,9 +5,11 @@ add_library(waymark_cli STATIC
     cli/export_command.cpp
     cli/floors_command.cpp
     cli/map_info_command.cpp
+    cli/private_x_server.cpp
+    cli/render_stack_command.cpp
     cli/validate_command.cpp
 )
-target_link_libraries(waymark_cli PUBLIC waymark_io waymark_model Qt6::Core Qt6::Gui)
+target_link_libraries(waymark_cli PUBLIC waymark_floor_scene waymark_io waymark_model Qt6::Core Qt6::Gui)
 waymark_defaults(waymark_cli)
 
 add_executable(waymark main.cpp)

@@ -12,6 +12,7 @@ const std::vector<Command>& commands() {
         {"validate", "Check a project: files, ids, names, annotations inside their maps", runValidate},
         {"export", "Write annotated map images and a JSON summary of a project", runExport},
         {"floors", "Floors, their order and elevations from a barometric pressure log", runFloors},
+        {"render-stack", "Render the floor stack of a project to a PNG (VTK, offscreen)", runRenderStack},
     };
     return table;
 }

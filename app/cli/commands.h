@@ -9,5 +9,6 @@ int runMapInfo(const QStringList& args);
 int runValidate(const QStringList& args);
 int runExport(const QStringList& args);
 int runFloors(const QStringList& args);
+int runRenderStack(const QStringList& args);
 
 } // namespace waymark::cli

@@ -1,0 +1,126 @@
+#pragma once
+
+#include "stack_layout.h"
+
+#include "model/document_change.h"
+#include "model/project.h"
+
+#include <QString>
+
+#include <vtkSmartPointer.h>
+
+#include <map>
+#include <optional>
+#include <vector>
+
+class vtkActor;
+class vtkBillboardTextActor3D;
+class vtkPolyDataMapper;
+class vtkProp;
+class vtkRenderer;
+class vtkTexture;
+
+namespace waymark {
+
+class OccupancyGrid;
+
+/// One leg of a route: the map it runs on and its points in that map's frame. Consecutive legs are
+/// joined (vertically when they change floor).
+struct StackRouteLeg {
+    QString mapId;
+    std::vector<Point2D> points;
+};
+
+enum class CameraPreset { Isometric, Side, Top };
+
+QString toString(CameraPreset preset);
+std::optional<CameraPreset> cameraPresetFromString(const QString& text); ///< "iso", "side", "top"
+
+struct FloorStackOptions {
+    double exaggeration = 1.0; ///< vertical scale; 1 = true scale
+    double mapOpacity = 1.0;   ///< of the map planes, 0..1
+    bool unknownTransparent = false;
+    bool labels = true;
+    int textureLimitPx = 2048;
+};
+
+/// The 2.1D floor stack as VTK props in a renderer: each floor's maps as textured planes at the floor's
+/// elevation, POIs (pins) and switching nodes (tags) as labelled glyphs, connectors as vertical links,
+/// a route drawn through the floors. It follows a Document: `apply` updates only what a change touches
+/// (a POI moved: that pin; a floor's elevation: positions only — textures are built once per grid).
+/// No Qt Widgets: the floor stack widget and the headless renderer share it.
+class FloorStackScene {
+public:
+    explicit FloorStackScene(vtkRenderer* renderer);
+    ~FloorStackScene();
+    FloorStackScene(const FloorStackScene&) = delete;
+    FloorStackScene& operator=(const FloorStackScene&) = delete;
+
+    /// Shows a project (everything created afresh).
+    void reset(const Project& project);
+    /// Brings the scene up to date after one change of `project`.
+    void apply(const Project& project, const Change& change);
+    void setOptions(const Project& project, const FloorStackOptions& options);
+    const FloorStackOptions& options() const { return m_options; }
+    void setRoute(const Project& project, std::vector<StackRouteLeg> route);
+    void setSelectedPoi(const Project& project, const QString& poiId);
+
+    /// Puts the camera at a preset looking at the whole stack.
+    void applyCamera(CameraPreset preset);
+
+    /// The POI a picked prop belongs to (its pin or its label), empty if none.
+    QString poiForProp(vtkProp* prop) const;
+    const StackLayout& layout() const { return m_layout; }
+    std::optional<glm::dvec3> poiPosition(const QString& poiId) const;
+
+    /// Counters for tests and benchmarks: how much work the updates did.
+    struct Stats {
+        int texturesBuilt = 0;
+        int layouts = 0;
+        int poiUpdates = 0;
+    };
+    const Stats& stats() const { return m_stats; }
+    /// The actor of a map's plane (null if the map is not shown), for tests.
+    vtkActor* mapActor(const QString& mapId) const;
+
+private:
+    struct MapProps {
+        vtkSmartPointer<vtkActor> plane;
+        vtkSmartPointer<vtkTexture> texture;
+        const OccupancyGrid* grid = nullptr;
+        vtkSmartPointer<vtkBillboardTextActor3D> label;
+    };
+    struct Marker {
+        vtkSmartPointer<vtkActor> glyph;
+        vtkSmartPointer<vtkBillboardTextActor3D> label;
+    };
+
+    void relayout(const Project& project);
+    void syncMaps(const Project& project);
+    void syncFloorLabels(const Project& project);
+    void syncPoi(const Project& project, const QString& id);
+    void syncNode(const Project& project, const QString& id);
+    void syncConnector(const Project& project, const QString& id);
+    void syncAllMarkers(const Project& project);
+    void rebuildRoute();
+    void removeMarker(Marker& marker);
+
+    vtkRenderer* m_renderer;
+    vtkSmartPointer<vtkPolyDataMapper> m_pinMapper;
+    vtkSmartPointer<vtkPolyDataMapper> m_tagMapper;
+    FloorStackOptions m_options;
+    StackLayout m_layout;
+    std::map<QString, MapProps> m_maps;
+    std::map<QString, Marker> m_pois;
+    std::map<QString, std::vector<Marker>> m_nodes; ///< one per placement
+    std::map<QString, vtkSmartPointer<vtkActor>> m_connectors;
+    std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> m_floorLabels;
+    std::vector<vtkSmartPointer<vtkActor>> m_floorFrames;
+    std::vector<StackRouteLeg> m_route;
+    vtkSmartPointer<vtkActor> m_routeActor;
+    QString m_selectedPoi;
+    double m_glyphSize = 1.0;
+    Stats m_stats;
+};
+
+} // namespace waymark
