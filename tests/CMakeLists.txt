@@ -3,17 +3,22 @@ include(GoogleTest)
 
 set(WAYMARK_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
-# waymark_test(<name> SOURCES ... LIBS ...): one GoogleTest executable, each test registered with ctest.
+# waymark_test(<name> SOURCES ... LIBS ... [MAIN main.cpp]): one GoogleTest executable, each test
+# registered with ctest. MAIN replaces the default main (a QGuiApplication on the offscreen platform).
 function(waymark_test name)
-    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-    add_executable(${name} ${ARG_SOURCES})
+    cmake_parse_arguments(ARG "" "MAIN" "SOURCES;LIBS" ${ARGN})
+    if(NOT ARG_MAIN)
+        set(ARG_MAIN ${CMAKE_CURRENT_SOURCE_DIR}/support/gui_test_main.cpp)
+    endif()
+    add_executable(${name} ${ARG_SOURCES} ${ARG_MAIN})
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} waymark_test_support GTest::gtest GTest::gmock)
     waymark_defaults(${name})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-# A main() that creates a QGuiApplication on the offscreen platform (fonts and painting, no display).
-add_library(waymark_test_support STATIC support/gui_test_main.cpp support/test_files.cpp)
+# Helpers for files; each test executable gets a main() (support/gui_test_main.cpp by default: a
+# QGuiApplication on the offscreen platform, fonts and painting, no display).
+add_library(waymark_test_support STATIC support/test_files.cpp)
 target_include_directories(waymark_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(waymark_test_support PUBLIC Qt6::Core Qt6::Gui Qt6::Test GTest::gtest)
 target_compile_definitions(waymark_test_support PUBLIC WAYMARK_TEST_DATA_DIR="${WAYMARK_TEST_DATA_DIR}"
@@ -45,3 +50,26 @@ waymark_test(waymark_floors_tests
     SOURCES floors/pressure_log_test.cpp floors/floor_segmentation_test.cpp floors/vertical_localization_test.cpp
             floors/floor_import_test.cpp
     LIBS waymark_sim waymark_io waymark_model)
+
+# The floor stack widgets and VTK rendering: a QApplication on the real (Xvfb) display with VTK's
+# OpenGL format, so ctest runs under xvfb-run.
+waymark_test(waymark_floor_stack_tests
+    SOURCES floor_stack/stack_layout_test.cpp floor_stack/floor_stack_view_test.cpp
+            floor_stack/pressure_plot_test.cpp floor_stack/floor_import_dialog_test.cpp
+            floor_stack/stack_image_test.cpp
+    MAIN floor_stack/widget_test_main.cpp
+    LIBS waymark_floor_stack waymark_sim waymark_io waymark_model Qt6::Widgets)
+
+waymark_test(waymark_floors_cli_tests
+    SOURCES cli/floors_cli_test.cpp
+    LIBS waymark_sim waymark_io)
+add_dependencies(waymark_floors_cli_tests waymark waymark-pressure-sim)
+target_compile_definitions(waymark_floors_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:waymark>"
+                                                            WAYMARK_PRESSURE_SIM="$<TARGET_FILE:waymark-pressure-sim>")
+
+# Qt 5 must stay out of the process (VTK's and OpenCV's Debian packages pull it in as dependencies).
+foreach(target waymark waymark_floor_stack_tests)
+    add_test(NAME no_qt5_in_${target}
+             COMMAND /bin/sh -c "ldd \"$1\" | grep -q libQt6Core && ! ldd \"$1\" | grep libQt5" sh
+                     $<TARGET_FILE:${target}>)
+endforeach()

@@ -1,0 +1,183 @@
+// The floor stack widget under Xvfb: VTK really renders into the QOpenGLWidget (not black), the scene
+// follows the document item by item, a click on a pin picks the POI, camera presets.
+#include "screenshot.h"
+
+#include "widgets/floor_stack/floor_stack_view.h"
+#include "widgets/floor_stack/vtk_gl_widget.h"
+
+#include "io/project_file.h"
+#include "model/document.h"
+
+#include "support/test_files.h"
+
+#include <QSignalSpy>
+#include <QTest>
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCoordinate.h>
+#include <vtkMatrix4x4.h>
+#include <vtkRenderer.h>
+
+#include <gtest/gtest.h>
+
+using namespace waymark;
+
+namespace {
+
+std::unique_ptr<Document> demoDocument() {
+    const QString path = test::sourcePath(QStringLiteral("resources/demo/bispebjerg.waymark"));
+    auto p = readProjectFile(path);
+    EXPECT_TRUE(p);
+    Project project = std::move(p).value();
+    EXPECT_TRUE(loadProjectMaps(project, path).empty());
+    return std::make_unique<Document>(std::move(project), path);
+}
+
+struct Shown {
+    std::unique_ptr<Document> doc = demoDocument();
+    FloorStackView view{doc.get()};
+    Shown() {
+        view.resize(1200, 800);
+        view.show();
+        EXPECT_TRUE(QTest::qWaitForWindowExposed(&view));
+        QTest::qWait(50);
+    }
+    QImage grab() {
+        view.glWidget()->update();
+        QCoreApplication::processEvents();
+        return view.glWidget()->grabFramebuffer();
+    }
+    /// Display position (device pixels, y up) of a world point.
+    std::pair<int, int> display(const glm::dvec3& p) {
+        auto c = vtkSmartPointer<vtkCoordinate>::New();
+        c->SetCoordinateSystemToWorld();
+        c->SetValue(p.x, p.y, p.z);
+        const int* d = c->GetComputedDisplayValue(view.glWidget()->renderer());
+        return {d[0], d[1]};
+    }
+};
+
+} // namespace
+
+TEST(FloorStackView, RendersTheDemoHospitalNotBlack) {
+    Shown s;
+    const QImage image = s.grab();
+    ASSERT_FALSE(image.isNull());
+    const QString path = test::saveScreenshot(image, QStringLiteral("floor_stack_view_iso.png"));
+    EXPECT_GT(test::distinctColors(image), 50) << path.toStdString();
+    EXPECT_LT(test::blackShare(image), 0.2) << path.toStdString();
+    // The tinted floors are there: light blue (ground) and light amber (1st floor) free space.
+    int blue = 0, amber = 0;
+    for (int y = 0; y < image.height(); y += 2)
+        for (int x = 0; x < image.width(); x += 2) {
+            const QColor c = image.pixelColor(x, y);
+            blue += c.blue() > 230 && c.red() < 215 && c.red() > 170;
+            amber += c.red() > 240 && c.blue() < 200 && c.blue() > 150 && c.green() > 210;
+        }
+    EXPECT_GT(blue, 100) << path.toStdString();
+    EXPECT_GT(amber, 100) << path.toStdString();
+    s.view.setCamera(CameraPreset::Side);
+    test::saveScreenshot(s.grab(), QStringLiteral("floor_stack_view_side.png"));
+    s.view.setCamera(CameraPreset::Top);
+    test::saveScreenshot(s.grab(), QStringLiteral("floor_stack_view_top.png"));
+}
+
+TEST(FloorStackView, FollowsTheDocumentWithoutRebuilding) {
+    Shown s;
+    const auto stats = s.view.scene().stats();
+    EXPECT_EQ(stats.texturesBuilt, 7);
+    vtkActor* icu = s.view.scene().mapActor(QStringLiteral("icu"));
+    ASSERT_TRUE(icu);
+
+    // A POI renamed and moved: that pin only, no texture, no layout.
+    const Poi& poi = s.doc->project().pois.front();
+    const QString poiId = poi.id;
+    const glm::dvec3 before = *s.view.scene().poiPosition(poiId);
+    ASSERT_TRUE(s.doc->setProperty(ObjectKind::Poi, poiId, Property::Pose,
+                                   QVariant::fromValue(Pose2D{poi.pose.x + 1.0, poi.pose.y, 0.0})));
+    const glm::dvec3 after = *s.view.scene().poiPosition(poiId);
+    EXPECT_GT(glm::length(after - before), 0.5);
+    EXPECT_EQ(s.view.scene().stats().texturesBuilt, stats.texturesBuilt);
+    EXPECT_EQ(s.view.scene().stats().layouts, stats.layouts);
+    EXPECT_EQ(s.view.scene().stats().poiUpdates, stats.poiUpdates + 1);
+
+    // A floor raised: positions change, the same actors and textures stay.
+    const double zBefore = icu->GetUserMatrix()->GetElement(2, 3);
+    ASSERT_TRUE(s.doc->setProperty(ObjectKind::Floor, QStringLiteral("first"), Property::ElevationM, 8.0));
+    EXPECT_EQ(s.view.scene().mapActor(QStringLiteral("icu")), icu);
+    EXPECT_GT(icu->GetUserMatrix()->GetElement(2, 3), zBefore);
+    EXPECT_EQ(s.view.scene().stats().texturesBuilt, stats.texturesBuilt);
+
+    // A map removed and the removal undone: one new texture, for that map only.
+    ASSERT_TRUE(s.doc->remove(ObjectKind::Map, QStringLiteral("waiting")));
+    EXPECT_FALSE(s.view.scene().mapActor(QStringLiteral("waiting")));
+    EXPECT_FALSE(s.view.scene().poiPosition(QStringLiteral("poi-4"))); // its POI went with it
+    s.doc->undoStack()->undo();
+    EXPECT_TRUE(s.view.scene().mapActor(QStringLiteral("waiting")));
+    EXPECT_TRUE(s.view.scene().poiPosition(QStringLiteral("poi-4")));
+    EXPECT_EQ(s.view.scene().stats().texturesBuilt, stats.texturesBuilt + 1);
+    EXPECT_EQ(s.view.scene().mapActor(QStringLiteral("icu")), icu);
+}
+
+TEST(FloorStackView, ClickingAPinPicksThePoi) {
+    Shown s;
+    s.view.setCamera(CameraPreset::Top);
+    s.grab();
+    const QString id = QStringLiteral("poi-1"); // Intensive Care Station
+    const glm::dvec3 at = *s.view.scene().poiPosition(id);
+    // Aim at the pin's middle: it stands on the floor, tip down.
+    const auto [x, y] = s.display(at + glm::dvec3(0, 0, 1.0));
+    EXPECT_EQ(s.view.poiAt(x, y), id);
+    EXPECT_TRUE(s.view.poiAt(2, 2).isEmpty());
+
+    QSignalSpy picked(&s.view, &FloorStackView::poiPicked);
+    const qreal dpr = s.view.glWidget()->devicePixelRatioF();
+    const QPoint widgetPoint(int(x / dpr), int(s.view.glWidget()->height() - y / dpr));
+    QTest::mouseClick(s.view.glWidget(), Qt::LeftButton, {}, widgetPoint);
+    ASSERT_EQ(picked.count(), 1);
+    EXPECT_EQ(picked.at(0).at(0).toString(), id);
+}
+
+TEST(FloorStackView, CameraPresetsAndExaggeration) {
+    Shown s;
+    vtkCamera* camera = s.view.glWidget()->renderer()->GetActiveCamera();
+    s.view.setCamera(CameraPreset::Top);
+    double n[3];
+    camera->GetDirectionOfProjection(n);
+    EXPECT_NEAR(n[2], -1.0, 1e-6);
+    s.view.setCamera(CameraPreset::Side);
+    camera->GetDirectionOfProjection(n);
+    EXPECT_NEAR(n[1], 1.0, 1e-6);
+    s.view.setCamera(CameraPreset::Isometric);
+    camera->GetDirectionOfProjection(n);
+    EXPECT_LT(n[2], -0.5);
+    EXPECT_GT(n[0], 0.3);
+
+    s.view.setExaggeration(1.0);
+    EXPECT_NEAR(s.view.exaggeration(), 1.0, 1e-9);
+    vtkActor* icu = s.view.scene().mapActor(QStringLiteral("icu"));
+    EXPECT_NEAR(icu->GetUserMatrix()->GetElement(2, 3), 4.2, 0.1); // true scale
+    s.view.setExaggeration(10.0);
+    EXPECT_NEAR(s.view.exaggeration(), 10.0, 0.5);
+    EXPECT_NEAR(icu->GetUserMatrix()->GetElement(2, 3), 4.2 * s.view.exaggeration(), 0.1);
+}
+
+TEST(FloorStackView, DrawsARouteThroughTheFloors) {
+    Shown s;
+    const int before = s.view.glWidget()->renderer()->GetActors()->GetNumberOfItems();
+    // From the Entrance Hall (ground) up Elevator A to the Intensive Care Station (1st floor).
+    const Project& p = s.doc->project();
+    const SwitchingNode* ground = p.find<SwitchingNode>(QStringLiteral("sn-11"));
+    const SwitchingNode* first = p.find<SwitchingNode>(QStringLiteral("sn-4"));
+    const Pose2D g = ground->placements.first();
+    const Pose2D f = first->placements.first();
+    const Poi* icu = p.find<Poi>(QStringLiteral("poi-1"));
+    s.view.setRoute({{ground->placements.firstKey(), {{g.x - 5, g.y}, {g.x, g.y}}},
+                     {first->placements.firstKey(), {{f.x, f.y}, {f.x + 3, f.y}}},
+                     {icu->mapId, {{icu->pose.x, icu->pose.y}}}});
+    EXPECT_EQ(s.view.glWidget()->renderer()->GetActors()->GetNumberOfItems(), before + 1);
+    test::saveScreenshot(s.grab(), QStringLiteral("floor_stack_view_route.png"));
+    s.view.setRoute({});
+    EXPECT_EQ(s.view.glWidget()->renderer()->GetActors()->GetNumberOfItems(), before);
+}
