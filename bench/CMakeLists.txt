@@ -5,3 +5,12 @@ add_executable(waymark_map_load_bench map_load_bench.cpp peak_memory.cpp)
 target_link_libraries(waymark_map_load_bench PRIVATE waymark_io benchmark::benchmark opencv_core opencv_imgcodecs)
 target_compile_definitions(waymark_map_load_bench PRIVATE WAYMARK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 waymark_defaults(waymark_map_load_bench)
+
+# Issue #6: a week of 10 Hz pressure samples parsed and segmented; the floor stack's frame times.
+add_executable(waymark_floor_segmentation_bench floor_segmentation_bench.cpp)
+target_link_libraries(waymark_floor_segmentation_bench PRIVATE waymark_sim waymark_io benchmark::benchmark)
+waymark_defaults(waymark_floor_segmentation_bench)
+
+add_executable(waymark_floor_stack_bench floor_stack_bench.cpp)
+target_link_libraries(waymark_floor_stack_bench PRIVATE waymark_floor_stack Qt6::Test benchmark::benchmark)
+waymark_defaults(waymark_floor_stack_bench)

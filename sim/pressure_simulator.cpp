@@ -207,7 +207,7 @@ SimulatedRun simulateLongRun(double durationS, const PressureSimOptions& o) {
     std::vector<double> stays;
     double t = 0.0;
     int floor = steinmanFloorIndex(1);
-    while (t < durationS) {
+    while (t < durationS + 3600) { // rides are shorter than the 40 s counted: overshoot, then cut
         visits.push_back(floor);
         stays.push_back(sim.u(600.0, 3600.0));
         t += stays.back() + 40.0;

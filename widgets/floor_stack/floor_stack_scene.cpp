@@ -189,6 +189,8 @@ void FloorStackScene::setOptions(const Project& project, const FloorStackOptions
     const bool textures = options.unknownTransparent != m_options.unknownTransparent ||
                           options.textureLimitPx != m_options.textureLimitPx;
     m_options = options;
+    // Translucent maps need depth peeling to blend in the right order; it costs several passes.
+    m_renderer->SetUseDepthPeeling(options.mapOpacity < 1.0);
     if (textures)
         for (auto& [id, props] : m_maps)
             props.grid = nullptr; // rebuilt by syncMaps
@@ -263,7 +265,10 @@ void FloorStackScene::syncMaps(const Project& project) {
         const double* tint = floorTint(floorIndex[placement.floorId]);
         props.plane->GetProperty()->SetColor(tint[0], tint[1], tint[2]);
         props.plane->GetProperty()->SetOpacity(m_options.mapOpacity);
-        props.plane->SetForceTranslucent(m_options.mapOpacity < 1.0 || m_options.unknownTransparent);
+        // Opaque planes go in the opaque pass even with clear unknown cells: VTK's fragment shader
+        // discards texels of alpha 0, so nothing behind them is hidden and no depth peeling is needed.
+        props.plane->SetForceOpaque(m_options.mapOpacity >= 1.0);
+        props.plane->SetForceTranslucent(m_options.mapOpacity < 1.0);
         // The map's name at its upper edge.
         const std::vector<glm::dvec2> c = StackLayout::gridCornersInMap(*map->grid);
         const glm::dvec2 top = (c[2] + c[3]) / 2.0;
@@ -410,7 +415,6 @@ void FloorStackScene::syncConnector(const Project& project, const QString& id) {
     std::sort(points.begin(), points.end(),
               [](const glm::dvec3& a, const glm::dvec3& b) { return a.z < b.z; });
     auto actor = tubeActor(points, m_glyphSize * 0.3, kConnectorColor);
-    actor->GetProperty()->SetOpacity(0.9);
     m_renderer->AddActor(actor);
     m_connectors[id] = actor;
 }

@@ -41,7 +41,6 @@ FloorStackView::FloorStackView(Document* document, QWidget* parent)
     m_gl->renderer()->SetBackground(0.97, 0.97, 0.98);
     m_gl->renderer()->SetBackground2(0.80, 0.85, 0.91);
     m_gl->renderer()->GradientBackgroundOn();
-    m_gl->renderer()->SetUseDepthPeeling(true);
     m_scene = std::make_unique<FloorStackScene>(m_gl->renderer());
 
     auto* bar = new QHBoxLayout;

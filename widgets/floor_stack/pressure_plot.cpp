@@ -148,10 +148,7 @@ void PressurePlot::setData(const PressureSeries& series, const Segmentation& s) 
         bool first = true;
         for (const auto& [start, end] : f.spans) {
             auto* mean =
-                line(QStringLiteral("floor %1: %2 hPa, %3 m")
-                         .arg(f.order)
-                         .arg(f.meanHpa, 0, 'f', 2)
-                         .arg(f.elevationM, 0, 'f', 2),
+                line(QStringLiteral("floor %1 · %2 m").arg(f.order).arg(f.elevationM, 0, 'f', 1),
                      {QPointF(start / 60.0, f.meanHpa), QPointF(end / 60.0, f.meanHpa)}, QPen(color, 4));
             attach(m_pressure, mean, x, y);
             if (!first)

@@ -38,7 +38,6 @@ Result<QImage> renderFloorStackImage(const Project& project, const StackImageOpt
     renderer->SetBackground(0.97, 0.97, 0.98);
     renderer->SetBackground2(0.80, 0.85, 0.91);
     renderer->GradientBackgroundOn();
-    renderer->SetUseDepthPeeling(true);
     auto window = vtkSmartPointer<vtkRenderWindow>::New();
     window->SetOffScreenRendering(1);
     window->SetMultiSamples(0);

@@ -1,0 +1,131 @@
+// The floor stack widget with 6 floors of 4000 x 4000 maps, rotating: frame times under Xvfb's
+// llvmpipe. Issue #6 goal: median frame < 33 ms. Run under xvfb-run.
+#include "widgets/floor_stack/floor_stack_view.h"
+#include "widgets/floor_stack/vtk_gl_widget.h"
+
+#include "model/document.h"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QSurfaceFormat>
+#include <QTest>
+
+#include <benchmark/benchmark.h>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include <algorithm>
+#include <memory>
+
+using namespace waymark;
+
+namespace {
+
+/// A 4000 x 4000 floor (0.05 m cells, 200 m square): corridors, rooms, unknown closed rooms.
+std::shared_ptr<const OccupancyGrid> bigFloor(int seed) {
+    const int n = 4000;
+    auto grid = std::make_shared<OccupancyGrid>(n, n, 0.05, Pose2D{-100, -100, 0}, OccupancyGrid::Free);
+    for (int row = 0; row < n; ++row) {
+        std::int8_t* cells = grid->row(row);
+        for (int col = 0; col < n; ++col) {
+            if (row % 240 < 4 || col % (180 + 20 * seed) < 4)
+                cells[col] = (col % 120 < 30) ? OccupancyGrid::Free : OccupancyGrid::Occupied; // doors
+            else if ((row / 480 + col / 600 + seed) % 5 == 0)
+                cells[col] = OccupancyGrid::Unknown;
+        }
+    }
+    return grid;
+}
+
+Project sixFloors() {
+    Project p;
+    p.name = QStringLiteral("6 floors of 4000 x 4000");
+    for (int f = 0; f < 6; ++f) {
+        const QString id = QStringLiteral("f%1").arg(f);
+        p.floors.push_back(Floor{id, QStringLiteral("Floor %1").arg(f), f, 3.6 * f, std::nullopt});
+        LocalMap m;
+        m.id = QStringLiteral("m%1").arg(f);
+        m.name = QStringLiteral("Map %1").arg(f);
+        m.floorId = id;
+        m.sourcePath = m.id + QStringLiteral(".yaml");
+        m.grid = bigFloor(f);
+        p.maps.push_back(m);
+        for (int k = 0; k < 8; ++k) {
+            Poi poi;
+            poi.id = QStringLiteral("poi-%1-%2").arg(f).arg(k);
+            poi.name = QStringLiteral("Room %1.%2").arg(f).arg(k);
+            poi.mapId = m.id;
+            poi.pose = Pose2D{-80.0 + 20 * k, -60.0 + 15 * k, 0};
+            p.pois.push_back(poi);
+        }
+        SwitchingNode node;
+        node.id = QStringLiteral("sn-%1").arg(f);
+        node.tagId = f + 1;
+        node.placements.insert(m.id, Pose2D{0, 0, 0});
+        p.switchingNodes.push_back(node);
+    }
+    Connector lift;
+    lift.id = QStringLiteral("lift");
+    lift.name = QStringLiteral("Lift");
+    for (int f = 0; f < 6; ++f)
+        lift.nodeIds << QStringLiteral("sn-%1").arg(f);
+    p.connectors.push_back(lift);
+    return p;
+}
+
+void BM_FloorStack_6x4000x4000_Rotate(benchmark::State& state) {
+    Document doc(sixFloors(), QString());
+    QElapsedTimer setup;
+    setup.start();
+    FloorStackView view(&doc);
+    view.resize(1280, 800);
+    view.show();
+    if (!QTest::qWaitForWindowExposed(&view)) {
+        state.SkipWithError("no window (run under xvfb-run)");
+        return;
+    }
+    FloorStackOptions o = view.scene().options();
+    o.unknownTransparent = state.range(0) == 0;
+    o.labels = state.range(1) != 0;
+    o.textureLimitPx = int(state.range(2));
+    view.scene().setOptions(doc.project(), o);
+    view.glWidget()->renderNow(); // first frame uploads the textures
+    const double setupMs = double(setup.elapsed());
+    std::vector<double> frames;
+    vtkCamera* camera = view.glWidget()->renderer()->GetActiveCamera();
+    for (auto _ : state) {
+        QElapsedTimer t;
+        t.start();
+        camera->Azimuth(3.0);
+        view.glWidget()->renderNow();
+        frames.push_back(double(t.nsecsElapsed()) / 1e6);
+    }
+    std::sort(frames.begin(), frames.end());
+    state.counters["median_frame_ms"] = frames[frames.size() / 2];
+    state.counters["p90_frame_ms"] = frames[frames.size() * 9 / 10];
+    state.counters["setup_ms"] = setupMs;
+    state.counters["textures"] = view.scene().stats().texturesBuilt;
+}
+
+} // namespace
+
+// Arguments: unknown cells shown (opaque planes) or hidden (translucent, depth peeling); labels;
+// texture side limit.
+BENCHMARK(BM_FloorStack_6x4000x4000_Rotate)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(60)
+    ->ArgNames({"unknown_shown", "labels", "texture_px"})
+    ->Args({0, 1, 2048})
+    ->Args({1, 1, 2048})
+    ->Args({1, 0, 2048})
+    ->Args({1, 1, 1024})
+    ->Args({0, 1, 1024});
+
+int main(int argc, char** argv) {
+    QSurfaceFormat::setDefaultFormat(VtkGlWidget::defaultFormat());
+    QApplication app(argc, argv);
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
