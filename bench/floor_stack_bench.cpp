@@ -14,12 +14,22 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <memory>
 
 using namespace waymark;
 
 namespace {
+
+/// CPU seconds of the whole process (all threads: llvmpipe rasterises on its own threads).
+double processCpuS() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
+}
 
 /// A 4000 x 4000 floor (0.05 m cells, 200 m square): corridors, rooms, unknown closed rooms.
 std::shared_ptr<const OccupancyGrid> bigFloor(int seed) {
@@ -89,10 +99,14 @@ void BM_FloorStack_6x4000x4000_Rotate(benchmark::State& state) {
     o.labels = state.range(1) != 0;
     o.textureLimitPx = int(state.range(2));
     view.scene().setOptions(doc.project(), o);
+    // Rotating is what a mouse drag does: the view renders at its interactive resolution meanwhile.
+    const bool interactive = state.range(3) != 0;
+    view.glWidget()->setInteracting(interactive);
     view.glWidget()->renderNow(); // first frame uploads the textures
     const double setupMs = double(setup.elapsed());
     std::vector<double> frames;
     vtkCamera* camera = view.glWidget()->renderer()->GetActiveCamera();
+    const double cpuBefore = processCpuS();
     for (auto _ : state) {
         QElapsedTimer t;
         t.start();
@@ -100,6 +114,8 @@ void BM_FloorStack_6x4000x4000_Rotate(benchmark::State& state) {
         view.glWidget()->renderNow();
         frames.push_back(double(t.nsecsElapsed()) / 1e6);
     }
+    // CPU time of all threads per frame: what the frames cost whatever else the machine is doing.
+    state.counters["cpu_ms_per_frame"] = (processCpuS() - cpuBefore) * 1000.0 / double(frames.size());
     std::sort(frames.begin(), frames.end());
     state.counters["median_frame_ms"] = frames[frames.size() / 2];
     state.counters["p90_frame_ms"] = frames[frames.size() * 9 / 10];
@@ -109,17 +125,17 @@ void BM_FloorStack_6x4000x4000_Rotate(benchmark::State& state) {
 
 } // namespace
 
-// Arguments: unknown cells shown (opaque planes) or hidden (translucent, depth peeling); labels;
-// texture side limit.
+// Arguments: unknown cells shown (grey) or left clear; labels; texture side limit; rotating as a drag
+// does (interactive resolution) or full-resolution frames.
 BENCHMARK(BM_FloorStack_6x4000x4000_Rotate)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(60)
-    ->ArgNames({"unknown_shown", "labels", "texture_px"})
-    ->Args({0, 1, 2048})
-    ->Args({1, 1, 2048})
-    ->Args({1, 0, 2048})
-    ->Args({1, 1, 1024})
-    ->Args({0, 1, 1024});
+    ->ArgNames({"unknown_shown", "labels", "texture_px", "interactive"})
+    ->Args({0, 1, 2048, 1})
+    ->Args({0, 1, 2048, 0})
+    ->Args({1, 1, 2048, 1})
+    ->Args({0, 0, 2048, 1})
+    ->Args({0, 1, 1024, 1});
 
 int main(int argc, char** argv) {
     QSurfaceFormat::setDefaultFormat(VtkGlWidget::defaultFormat());

@@ -6,6 +6,7 @@
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkConeSource.h>
 #include <vtkCubeSource.h>
 #include <vtkMatrix4x4.h>
@@ -18,6 +19,7 @@
 #include <vtkTextProperty.h>
 #include <vtkTexture.h>
 #include <vtkTubeFilter.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cmath>
@@ -126,7 +128,8 @@ FloorStackScene::FloorStackScene(vtkRenderer* renderer)
     cone->SetResolution(24);
     cone->SetDirection(0, 0, -1);
     cone->SetCenter(0, 0, 0.5); // the tip on the floor
-    m_pinMapper.TakeReference(sharedMapper(cone));
+    cone->Update();
+    m_pinTemplate = cone->GetOutput();
     auto cube = vtkSmartPointer<vtkCubeSource>::New();
     cube->SetXLength(0.8);
     cube->SetYLength(0.8);
@@ -143,6 +146,8 @@ void FloorStackScene::reset(const Project& project) {
     m_renderer->RemoveAllViewProps();
     m_maps.clear();
     m_pois.clear();
+    m_pins = nullptr;
+    m_pinCells.clear();
     m_nodes.clear();
     m_connectors.clear();
     m_floorLabels.clear();
@@ -248,7 +253,9 @@ void FloorStackScene::syncMaps(const Project& project) {
             props.texture = vtkSmartPointer<vtkTexture>::New();
             props.texture->SetInputData(occupancyTexture(
                 *map->grid, MapTextureOptions{m_options.textureLimitPx, m_options.unknownTransparent}));
-            props.texture->InterpolateOn();
+            // Nearest texel of the nearest mipmap level: software OpenGL (llvmpipe) samples that at a
+            // fraction of the cost of trilinear filtering, and the maps are minified anyway.
+            props.texture->InterpolateOff();
             props.texture->MipmapOn();
             props.texture->SetColorModeToDirectScalars();
             props.plane->SetTexture(props.texture);
@@ -327,31 +334,76 @@ void FloorStackScene::syncPoi(const Project& project, const QString& id) {
     auto it = m_pois.find(id);
     if (!at) {
         if (it != m_pois.end()) {
-            removeMarker(it->second);
+            m_renderer->RemoveActor(it->second.label);
             m_pois.erase(it);
+            rebuildPins();
         }
         return;
     }
     if (it == m_pois.end()) {
-        Marker m;
-        m.glyph = vtkSmartPointer<vtkActor>::New();
-        m.glyph->SetMapper(m_pinMapper);
+        PoiMarker m;
         m.label = makeLabel(kPoiColor, 14);
-        m_renderer->AddActor(m.glyph);
         m_renderer->AddActor(m.label);
         it = m_pois.emplace(id, m).first;
     }
-    const bool selected = id == m_selectedPoi;
-    const double* color = selected ? kSelectedColor : kPoiColor;
-    const double size = m_glyphSize * 1.6 * (selected ? 1.4 : 1.0);
-    Marker& m = it->second;
-    m.glyph->SetPosition(at->x, at->y, at->z);
-    m.glyph->SetScale(size);
-    m.glyph->GetProperty()->SetColor(color[0], color[1], color[2]);
+    PoiMarker& m = it->second;
+    m.selected = id == m_selectedPoi;
+    m.at = *at;
+    m.size = m_glyphSize * 1.6 * (m.selected ? 1.4 : 1.0);
+    const double* color = m.selected ? kSelectedColor : kPoiColor;
     m.label->SetInput(poi->name.toUtf8().constData());
-    m.label->SetPosition(at->x, at->y, at->z + size * 1.1);
+    m.label->SetPosition(at->x, at->y, at->z + m.size * 1.1);
     m.label->GetTextProperty()->SetFrameColor(color[0], color[1], color[2]);
     m.label->SetVisibility(m_options.labels);
+    rebuildPins();
+}
+
+void FloorStackScene::rebuildPins() {
+    if (m_deferPins)
+        return;
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    auto polys = vtkSmartPointer<vtkCellArray>::New();
+    auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    colors->SetNumberOfComponents(3);
+    colors->SetName("colors");
+    m_pinCells.clear();
+    vtkPoints* templatePoints = m_pinTemplate->GetPoints();
+    vtkCellArray* templatePolys = m_pinTemplate->GetPolys();
+    for (const auto& [id, m] : m_pois) {
+        const vtkIdType base = points->GetNumberOfPoints();
+        for (vtkIdType i = 0; i < templatePoints->GetNumberOfPoints(); ++i) {
+            double p[3];
+            templatePoints->GetPoint(i, p);
+            points->InsertNextPoint(m.at.x + p[0] * m.size, m.at.y + p[1] * m.size, m.at.z + p[2] * m.size);
+        }
+        const double* c = m.selected ? kSelectedColor : kPoiColor;
+        const unsigned char rgb[3] = {static_cast<unsigned char>(c[0] * 255),
+                                      static_cast<unsigned char>(c[1] * 255),
+                                      static_cast<unsigned char>(c[2] * 255)};
+        vtkIdType n = 0;
+        const vtkIdType* cell = nullptr;
+        for (templatePolys->InitTraversal(); templatePolys->GetNextCell(n, cell);) {
+            std::vector<vtkIdType> shifted(cell, cell + n);
+            for (vtkIdType& v : shifted)
+                v += base;
+            polys->InsertNextCell(n, shifted.data());
+            colors->InsertNextTypedTuple(rgb);
+            m_pinCells.push_back(id);
+        }
+    }
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
+    poly->SetPoints(points);
+    poly->SetPolys(polys);
+    poly->GetCellData()->SetScalars(colors);
+    if (!m_pins) {
+        m_pins = vtkSmartPointer<vtkActor>::New();
+        auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+        mapper->SetColorModeToDirectScalars();
+        mapper->SetScalarModeToUseCellData();
+        m_pins->SetMapper(mapper);
+        m_renderer->AddActor(m_pins);
+    }
+    vtkPolyDataMapper::SafeDownCast(m_pins->GetMapper())->SetInputData(poly);
 }
 
 void FloorStackScene::syncNode(const Project& project, const QString& id) {
@@ -422,13 +474,16 @@ void FloorStackScene::syncConnector(const Project& project, const QString& id) {
 void FloorStackScene::syncAllMarkers(const Project& project) {
     for (auto it = m_pois.begin(); it != m_pois.end();)
         if (!project.find<Poi>(it->first)) {
-            removeMarker(it->second);
+            m_renderer->RemoveActor(it->second.label);
             it = m_pois.erase(it);
         } else {
             ++it;
         }
+    m_deferPins = true;
     for (const Poi& p : project.pois)
         syncPoi(project, p.id);
+    m_deferPins = false;
+    rebuildPins();
     for (auto it = m_nodes.begin(); it != m_nodes.end();) {
         if (!project.find<SwitchingNode>(it->first)) {
             for (Marker& m : it->second)
@@ -498,9 +553,12 @@ void FloorStackScene::applyCamera(CameraPreset preset) {
     m_renderer->ResetCameraClippingRange();
 }
 
-QString FloorStackScene::poiForProp(vtkProp* prop) const {
+QString FloorStackScene::poiForPick(vtkProp* prop, vtkIdType cellId) const {
+    if (m_pins && prop == m_pins.Get())
+        return cellId >= 0 && std::size_t(cellId) < m_pinCells.size() ? m_pinCells[std::size_t(cellId)]
+                                                                      : QString();
     for (const auto& [id, m] : m_pois)
-        if (prop == m.glyph.Get() || prop == m.label.Get())
+        if (prop == m.label.Get())
             return id;
     return {};
 }
@@ -509,8 +567,7 @@ std::optional<glm::dvec3> FloorStackScene::poiPosition(const QString& poiId) con
     const auto it = m_pois.find(poiId);
     if (it == m_pois.end())
         return std::nullopt;
-    const double* p = it->second.glyph->GetPosition();
-    return glm::dvec3(p[0], p[1], p[2]);
+    return it->second.at;
 }
 
 vtkActor* FloorStackScene::mapActor(const QString& mapId) const {

@@ -8,6 +8,7 @@
 #include <QString>
 
 #include <vtkSmartPointer.h>
+#include <vtkType.h>
 
 #include <map>
 #include <optional>
@@ -15,6 +16,7 @@
 
 class vtkActor;
 class vtkBillboardTextActor3D;
+class vtkPolyData;
 class vtkPolyDataMapper;
 class vtkProp;
 class vtkRenderer;
@@ -68,8 +70,8 @@ public:
     /// Puts the camera at a preset looking at the whole stack.
     void applyCamera(CameraPreset preset);
 
-    /// The POI a picked prop belongs to (its pin or its label), empty if none.
-    QString poiForProp(vtkProp* prop) const;
+    /// The POI a pick hit: its pin (the pins are one actor; `cellId` tells which) or its label.
+    QString poiForPick(vtkProp* prop, vtkIdType cellId) const;
     const StackLayout& layout() const { return m_layout; }
     std::optional<glm::dvec3> poiPosition(const QString& poiId) const;
 
@@ -94,6 +96,12 @@ private:
         vtkSmartPointer<vtkActor> glyph;
         vtkSmartPointer<vtkBillboardTextActor3D> label;
     };
+    struct PoiMarker {
+        glm::dvec3 at{0.0};
+        double size = 1.0;
+        bool selected = false;
+        vtkSmartPointer<vtkBillboardTextActor3D> label;
+    };
 
     void relayout(const Project& project);
     void syncMaps(const Project& project);
@@ -104,14 +112,19 @@ private:
     void syncAllMarkers(const Project& project);
     void rebuildRoute();
     void removeMarker(Marker& marker);
+    /// All pins as one actor (one draw for hundreds of POIs); a cell array says whose each cone is.
+    void rebuildPins();
 
     vtkRenderer* m_renderer;
-    vtkSmartPointer<vtkPolyDataMapper> m_pinMapper;
+    vtkSmartPointer<vtkPolyData> m_pinTemplate;
+    vtkSmartPointer<vtkActor> m_pins;
+    std::vector<QString> m_pinCells; ///< cell id -> POI id
+    bool m_deferPins = false;
     vtkSmartPointer<vtkPolyDataMapper> m_tagMapper;
     FloorStackOptions m_options;
     StackLayout m_layout;
     std::map<QString, MapProps> m_maps;
-    std::map<QString, Marker> m_pois;
+    std::map<QString, PoiMarker> m_pois;
     std::map<QString, std::vector<Marker>> m_nodes; ///< one per placement
     std::map<QString, vtkSmartPointer<vtkActor>> m_connectors;
     std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> m_floorLabels;

@@ -154,7 +154,7 @@ QString FloorStackView::poiAt(int x, int y) const {
     picker->SetTolerance(0.004);
     if (!picker->Pick(x, y, 0, m_gl->renderer()))
         return {};
-    return m_scene->poiForProp(picker->GetViewProp());
+    return m_scene->poiForPick(picker->GetViewProp(), picker->GetCellId());
 }
 
 } // namespace waymark

@@ -14,13 +14,19 @@
 #include <vtkOpenGLState.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
+
 namespace waymark {
 
 VtkGlWidget::VtkGlWidget(QWidget* parent)
     : QOpenGLWidget(parent)
     , m_window(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New())
     , m_renderer(vtkSmartPointer<vtkRenderer>::New())
-    , m_interactor(vtkSmartPointer<vtkGenericRenderWindowInteractor>::New()) {
+    , m_interactor(vtkSmartPointer<vtkGenericRenderWindowInteractor>::New())
+    , m_wheelEnd(new QTimer(this)) {
+    m_wheelEnd->setSingleShot(true);
+    m_wheelEnd->setInterval(250);
+    connect(m_wheelEnd, &QTimer::timeout, this, [this] { setInteracting(false); });
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true);
     m_window->SetAlphaBitPlanes(1); // translucent maps: depth peeling needs destination alpha
@@ -89,12 +95,34 @@ void VtkGlWidget::initializeGL() {
     m_initialized = true;
 }
 
-void VtkGlWidget::resizeGL(int w, int h) {
-    const qreal dpr = devicePixelRatioF();
-    const int pw = int(w * dpr);
-    const int ph = int(h * dpr);
+double VtkGlWidget::renderScale() const {
+    return devicePixelRatioF() * (m_interacting ? m_interactiveScale : 1.0);
+}
+
+void VtkGlWidget::applyRenderSize() {
+    const double scale = renderScale();
+    const int pw = std::max(1, int(width() * scale));
+    const int ph = std::max(1, int(height() * scale));
     m_interactor->UpdateSize(pw, ph);
     m_window->SetSize(pw, ph);
+}
+
+void VtkGlWidget::resizeGL(int, int) {
+    applyRenderSize();
+}
+
+void VtkGlWidget::setInteracting(bool interacting) {
+    if (interacting == m_interacting)
+        return;
+    m_interacting = interacting;
+    applyRenderSize();
+    update();
+}
+
+void VtkGlWidget::setInteractiveScale(double scale) {
+    m_interactiveScale = std::clamp(scale, 0.1, 1.0);
+    if (m_interacting)
+        applyRenderSize();
 }
 
 void VtkGlWidget::paintGL() {
@@ -133,17 +161,18 @@ void VtkGlWidget::renderNow() {
 }
 
 void VtkGlWidget::setEventPosition(const QPointF& position, Qt::KeyboardModifiers modifiers, bool repeat) {
-    const qreal dpr = devicePixelRatioF();
-    m_interactor->SetEventInformationFlipY(int(position.x() * dpr), int(position.y() * dpr),
+    const double scale = renderScale();
+    m_interactor->SetEventInformationFlipY(int(position.x() * scale), int(position.y() * scale),
                                            modifiers.testFlag(Qt::ControlModifier) ? 1 : 0,
                                            modifiers.testFlag(Qt::ShiftModifier) ? 1 : 0, 0, repeat ? 1 : 0);
     m_interactor->SetAltKey(modifiers.testFlag(Qt::AltModifier) ? 1 : 0);
 }
 
 void VtkGlWidget::mousePressEvent(QMouseEvent* event) {
-    setEventPosition(event->position(), event->modifiers());
     m_pressPosition = event->position();
     m_dragged = false;
+    setInteracting(true);
+    setEventPosition(event->position(), event->modifiers());
     switch (event->button()) {
     case Qt::LeftButton:
         m_interactor->InvokeEvent(vtkCommand::LeftButtonPressEvent, event);
@@ -168,6 +197,7 @@ void VtkGlWidget::mouseMoveEvent(QMouseEvent* event) {
 
 void VtkGlWidget::mouseReleaseEvent(QMouseEvent* event) {
     setEventPosition(event->position(), event->modifiers());
+    setInteracting(false);
     switch (event->button()) {
     case Qt::LeftButton:
         m_interactor->InvokeEvent(vtkCommand::LeftButtonReleaseEvent, event);
@@ -188,6 +218,8 @@ void VtkGlWidget::mouseReleaseEvent(QMouseEvent* event) {
 }
 
 void VtkGlWidget::wheelEvent(QWheelEvent* event) {
+    setInteracting(true);
+    m_wheelEnd->start();
     setEventPosition(event->position(), event->modifiers());
     if (event->angleDelta().y() > 0)
         m_interactor->InvokeEvent(vtkCommand::MouseWheelForwardEvent, event);

@@ -2,6 +2,7 @@
 
 #include <QOpenGLWidget>
 #include <QSurfaceFormat>
+#include <QTimer>
 
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
@@ -38,6 +39,12 @@ public:
     /// Renders now (in this widget's context) and waits for the GL to finish: for benchmarks.
     void renderNow();
 
+    /// While the user drags or zooms, frames are rendered at `interactiveScale` of the resolution and
+    /// scaled up (software OpenGL under Xvfb is fill-rate bound); the still frame after is full size.
+    void setInteracting(bool interacting);
+    bool isInteracting() const { return m_interacting; }
+    void setInteractiveScale(double scale);
+
 Q_SIGNALS:
     /// A left click that did not drag, at a position in VTK display coordinates (device pixels, y up).
     void clicked(int x, int y);
@@ -56,6 +63,8 @@ protected:
 private:
     void onWindowEvent(vtkObject* caller, unsigned long event, void* data);
     void setEventPosition(const QPointF& position, Qt::KeyboardModifiers modifiers, bool repeat = false);
+    void applyRenderSize();
+    double renderScale() const;
 
     vtkSmartPointer<vtkGenericOpenGLRenderWindow> m_window;
     vtkSmartPointer<vtkRenderer> m_renderer;
@@ -63,6 +72,9 @@ private:
     bool m_initialized = false;
     QPointF m_pressPosition;
     bool m_dragged = false;
+    bool m_interacting = false;
+    double m_interactiveScale = 0.5;
+    QTimer* m_wheelEnd;
 };
 
 } // namespace waymark
