@@ -75,6 +75,8 @@ void shadeTransitions(QChart* chart, const Segmentation& s, double lo, double hi
         lower->append(a, lo);
         lower->append(b, lo);
         auto* band = new QAreaSeries(upper, lower);
+        upper->setParent(band); // an area series does not own its boundary lines
+        lower->setParent(band);
         band->setName(QObject::tr("transitions"));
         band->setColor(QColor(255, 160, 0, 70));
         band->setBorderColor(QColor(255, 160, 0, 140));
@@ -113,8 +115,10 @@ PressurePlot::PressurePlot(QWidget* parent)
 void PressurePlot::clear() {
     for (QChart* c : {m_pressure, m_delta}) {
         c->removeAllSeries();
-        for (QAbstractAxis* a : c->axes())
-            c->removeAxis(a);
+        for (QAbstractAxis* a : c->axes()) {
+            c->removeAxis(a); // gives the axis back to us
+            delete a;
+        }
     }
 }
 
