@@ -23,10 +23,11 @@ using namespace waymark;
 
 namespace {
 
-/// CPU seconds of the whole process (all threads: llvmpipe rasterises on its own threads).
-double processCpuS() {
+/// CPU seconds of the whole process (RUSAGE_SELF: llvmpipe rasterises on its own threads) or of the
+/// calling thread (RUSAGE_THREAD).
+double cpuS(int who) {
     rusage u{};
-    getrusage(RUSAGE_SELF, &u);
+    getrusage(who, &u);
     return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
            double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
 }
@@ -106,7 +107,8 @@ void BM_FloorStack_6x4000x4000_Rotate(benchmark::State& state) {
     const double setupMs = double(setup.elapsed());
     std::vector<double> frames;
     vtkCamera* camera = view.glWidget()->renderer()->GetActiveCamera();
-    const double cpuBefore = processCpuS();
+    const double cpuBefore = cpuS(RUSAGE_SELF);
+    const double mainBefore = cpuS(RUSAGE_THREAD);
     for (auto _ : state) {
         QElapsedTimer t;
         t.start();
@@ -115,7 +117,10 @@ void BM_FloorStack_6x4000x4000_Rotate(benchmark::State& state) {
         frames.push_back(double(t.nsecsElapsed()) / 1e6);
     }
     // CPU time of all threads per frame: what the frames cost whatever else the machine is doing.
-    state.counters["cpu_ms_per_frame"] = (processCpuS() - cpuBefore) * 1000.0 / double(frames.size());
+    // The main thread's share is VTK's own work; the rest is llvmpipe's rasterising threads.
+    state.counters["cpu_ms_per_frame"] = (cpuS(RUSAGE_SELF) - cpuBefore) * 1000.0 / double(frames.size());
+    state.counters["main_thread_cpu_ms"] =
+        (cpuS(RUSAGE_THREAD) - mainBefore) * 1000.0 / double(frames.size());
     std::sort(frames.begin(), frames.end());
     state.counters["median_frame_ms"] = frames[frames.size() / 2];
     state.counters["p90_frame_ms"] = frames[frames.size() * 9 / 10];

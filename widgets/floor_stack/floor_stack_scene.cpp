@@ -202,6 +202,20 @@ void FloorStackScene::setOptions(const Project& project, const FloorStackOptions
     relayout(project);
 }
 
+void FloorStackScene::setInteracting(bool interacting) {
+    if (interacting == m_interacting)
+        return;
+    m_interacting = interacting;
+    const bool visible = markerLabelsVisible();
+    for (auto& [id, props] : m_maps)
+        props.label->SetVisibility(visible);
+    for (auto& [id, m] : m_pois)
+        m.label->SetVisibility(visible);
+    for (auto& [id, markers] : m_nodes)
+        for (Marker& m : markers)
+            m.label->SetVisibility(visible);
+}
+
 void FloorStackScene::setRoute(const Project&, std::vector<StackRouteLeg> route) {
     m_route = std::move(route);
     rebuildRoute();
@@ -282,7 +296,7 @@ void FloorStackScene::syncMaps(const Project& project) {
         const glm::dvec3 at = *m_layout.toWorld(mapId, {top.x, top.y}, 0.3);
         props.label->SetInput(map->name.toUtf8().constData());
         props.label->SetPosition(at.x, at.y, at.z);
-        props.label->SetVisibility(m_options.labels);
+        props.label->SetVisibility(markerLabelsVisible());
     }
 }
 
@@ -354,7 +368,7 @@ void FloorStackScene::syncPoi(const Project& project, const QString& id) {
     m.label->SetInput(poi->name.toUtf8().constData());
     m.label->SetPosition(at->x, at->y, at->z + m.size * 1.1);
     m.label->GetTextProperty()->SetFrameColor(color[0], color[1], color[2]);
-    m.label->SetVisibility(m_options.labels);
+    m.label->SetVisibility(markerLabelsVisible());
     rebuildPins();
 }
 
@@ -433,7 +447,7 @@ void FloorStackScene::syncNode(const Project& project, const QString& id) {
         m.label = makeLabel(kNodeColor, 12);
         m.label->SetInput(QStringLiteral("tag %1").arg(node->tagId).toUtf8().constData());
         m.label->SetPosition(at->x, at->y, at->z + m_glyphSize * 0.8);
-        m.label->SetVisibility(m_options.labels);
+        m.label->SetVisibility(markerLabelsVisible());
         m.label->PickableOff();
         m_renderer->AddActor(m.glyph);
         m_renderer->AddActor(m.label);

@@ -67,6 +67,10 @@ public:
     void setRoute(const Project& project, std::vector<StackRouteLeg> route);
     void setSelectedPoi(const Project& project, const QString& poiId);
 
+    /// While the camera moves, the names of POIs, tags and maps are hidden (floor names stay): dozens of
+    /// text billboards cost software OpenGL more than the maps do.
+    void setInteracting(bool interacting);
+
     /// Puts the camera at a preset looking at the whole stack.
     void applyCamera(CameraPreset preset);
 
@@ -114,12 +118,14 @@ private:
     void removeMarker(Marker& marker);
     /// All pins as one actor (one draw for hundreds of POIs); a cell array says whose each cone is.
     void rebuildPins();
+    bool markerLabelsVisible() const { return m_options.labels && !m_interacting; }
 
     vtkRenderer* m_renderer;
     vtkSmartPointer<vtkPolyData> m_pinTemplate;
     vtkSmartPointer<vtkActor> m_pins;
     std::vector<QString> m_pinCells; ///< cell id -> POI id
     bool m_deferPins = false;
+    bool m_interacting = false;
     vtkSmartPointer<vtkPolyDataMapper> m_tagMapper;
     FloorStackOptions m_options;
     StackLayout m_layout;

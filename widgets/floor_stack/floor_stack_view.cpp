@@ -103,6 +103,7 @@ FloorStackView::FloorStackView(Document* document, QWidget* parent)
         m_scene->apply(m_document->project(), change);
         m_gl->update();
     });
+    connect(m_gl, &VtkGlWidget::interactingChanged, this, [this](bool on) { m_scene->setInteracting(on); });
     connect(m_gl, &VtkGlWidget::clicked, this, [this](int x, int y) {
         const QString id = poiAt(x, y);
         if (!id.isEmpty())

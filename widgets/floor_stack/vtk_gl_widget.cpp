@@ -116,6 +116,7 @@ void VtkGlWidget::setInteracting(bool interacting) {
         return;
     m_interacting = interacting;
     applyRenderSize();
+    Q_EMIT interactingChanged(interacting);
     update();
 }
 

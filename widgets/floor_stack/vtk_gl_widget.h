@@ -46,6 +46,8 @@ public:
     void setInteractiveScale(double scale);
 
 Q_SIGNALS:
+    /// A drag or zoom began (true) or ended (false).
+    void interactingChanged(bool interacting);
     /// A left click that did not drag, at a position in VTK display coordinates (device pixels, y up).
     void clicked(int x, int y);
 
