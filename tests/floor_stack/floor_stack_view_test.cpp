@@ -17,6 +17,7 @@
 #include <vtkCamera.h>
 #include <vtkCoordinate.h>
 #include <vtkMatrix4x4.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 
 #include <gtest/gtest.h>
@@ -180,4 +181,29 @@ TEST(FloorStackView, DrawsARouteThroughTheFloors) {
     test::saveScreenshot(s.grab(), QStringLiteral("floor_stack_view_route.png"));
     s.view.setRoute({});
     EXPECT_EQ(s.view.glWidget()->renderer()->GetActors()->GetNumberOfItems(), before);
+}
+
+TEST(FloorStackView, DraggingRendersAtHalfSizeWithoutMarkerNames) {
+    Shown s;
+    auto visibleLabels = [&] {
+        int n = 0;
+        vtkPropCollection* props = s.view.glWidget()->renderer()->GetViewProps();
+        props->InitTraversal();
+        while (vtkProp* p = props->GetNextProp())
+            n += p->IsA("vtkBillboardTextActor3D") && p->GetVisibility();
+        return n;
+    };
+    const int still = visibleLabels();
+    const int fullWidth = s.view.glWidget()->renderWindow()->GetSize()[0];
+    const QPoint centre = s.view.glWidget()->rect().center();
+    QTest::mousePress(s.view.glWidget(), Qt::LeftButton, {}, centre);
+    EXPECT_TRUE(s.view.glWidget()->isInteracting());
+    EXPECT_EQ(s.view.glWidget()->renderWindow()->GetSize()[0], fullWidth / 2);
+    EXPECT_EQ(visibleLabels(), 2); // the floors' names only
+    QTest::mouseMove(s.view.glWidget(), centre + QPoint(80, 30));
+    QTest::mouseRelease(s.view.glWidget(), Qt::LeftButton, {}, centre + QPoint(80, 30));
+    EXPECT_FALSE(s.view.glWidget()->isInteracting());
+    EXPECT_EQ(s.view.glWidget()->renderWindow()->GetSize()[0], fullWidth);
+    EXPECT_EQ(visibleLabels(), still);
+    EXPECT_GT(still, 20);
 }
