@@ -10,6 +10,9 @@ namespace waymark {
 
 namespace {
 
+// Medians of long logs are taken over an evenly strided subset of this many values at most: a week at
+// 10 Hz has six million samples, and half a million estimate a median and a MAD just as well.
+constexpr std::size_t kMedianSample = std::size_t(1) << 19;
 constexpr double kMadToSigma = 1.4826; // MAD of a normal distribution -> its σ
 // |X| for X ~ N(0, s²): median 0.6745·s, MAD 0.3991·s.
 constexpr double kHalfNormalMedian = 0.6744897501960817;
@@ -49,9 +52,10 @@ std::pair<double, double> robustLocationScale(const std::vector<double>& delta,
 
 /// σ of the white noise in `y`, from the MAD of its second differences (var = 6σ² for white noise).
 double whiteNoiseSigma(const std::vector<double>& y) {
+    const std::size_t stride = std::max<std::size_t>(1, y.size() / kMedianSample);
     std::vector<double> d2;
-    d2.reserve(y.size());
-    for (std::size_t i = 1; i + 1 < y.size(); ++i)
+    d2.reserve(y.size() / stride + 1);
+    for (std::size_t i = 1; i + 1 < y.size(); i += stride)
         d2.push_back(y[i + 1] - 2 * y[i] + y[i - 1]);
     const double location = median(d2);
     for (double& v : d2)
@@ -149,9 +153,11 @@ std::optional<ThresholdMethod> thresholdMethodFromString(const QString& text) {
 double medianSampleIntervalS(const PressureSeries& series) {
     if (series.size() < 2)
         return 0.0;
-    std::vector<double> dt(series.size() - 1);
-    for (std::size_t i = 1; i < series.size(); ++i)
-        dt[i - 1] = series.timeS[i] - series.timeS[i - 1];
+    const std::size_t stride = std::max<std::size_t>(1, series.size() / kMedianSample);
+    std::vector<double> dt;
+    dt.reserve(series.size() / stride + 1);
+    for (std::size_t i = 1; i < series.size(); i += stride)
+        dt.push_back(series.timeS[i] - series.timeS[i - 1]);
     return median(dt);
 }
 
