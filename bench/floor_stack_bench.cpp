@@ -113,7 +113,12 @@ void BM_FloorStack_6x4000x4000_Rotate(benchmark::State& state) {
         QElapsedTimer t;
         t.start();
         camera->Azimuth(3.0);
-        view.glWidget()->renderNow();
+        if (state.range(4) != 0) {
+            // What the event loop does for a frame: paint (render, blit), compose into the window, flush.
+            view.glWidget()->update();
+            QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
+        } else
+            view.glWidget()->renderNow();
         frames.push_back(double(t.nsecsElapsed()) / 1e6);
     }
     // CPU time of all threads per frame: what the frames cost whatever else the machine is doing.
@@ -131,16 +136,18 @@ void BM_FloorStack_6x4000x4000_Rotate(benchmark::State& state) {
 } // namespace
 
 // Arguments: unknown cells shown (grey) or left clear; labels; texture side limit; rotating as a drag
-// does (interactive resolution) or full-resolution frames.
+// does (interactive resolution) or full-resolution frames; the VTK render alone (renderNow: render, blit,
+// glFinish) or the whole repaint with Qt composing the widget into its window.
 BENCHMARK(BM_FloorStack_6x4000x4000_Rotate)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(60)
-    ->ArgNames({"unknown_shown", "labels", "texture_px", "interactive"})
-    ->Args({0, 1, 2048, 1})
-    ->Args({0, 1, 2048, 0})
-    ->Args({1, 1, 2048, 1})
-    ->Args({0, 0, 2048, 1})
-    ->Args({0, 1, 1024, 1});
+    ->ArgNames({"unknown_shown", "labels", "texture_px", "interactive", "composited"})
+    ->Args({0, 1, 2048, 1, 0})
+    ->Args({0, 1, 2048, 1, 1})
+    ->Args({0, 1, 2048, 0, 0})
+    ->Args({0, 1, 2048, 0, 1})
+    ->Args({1, 1, 2048, 1, 0})
+    ->Args({0, 1, 1024, 1, 0});
 
 int main(int argc, char** argv) {
     QSurfaceFormat::setDefaultFormat(VtkGlWidget::defaultFormat());
