@@ -45,6 +45,8 @@ add_subdirectory(model)
 add_subdirectory(io)
 add_subdirectory(widgets/map_editor)
 add_subdirectory(widgets/tag_designer)
+add_subdirectory(sim)
+add_subdirectory(widgets/floor_stack)
 add_subdirectory(app)
 add_subdirectory(resources)
 

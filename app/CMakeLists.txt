@@ -4,14 +4,17 @@ add_library(waymark_cli STATIC
     cli/cli_support.cpp
     cli/doorplates_command.cpp
     cli/export_command.cpp
+    cli/floors_command.cpp
     cli/map_info_command.cpp
     cli/monitor_command.cpp
     cli/markers_command.cpp
     cli/plate_report.cpp
     cli/tag_command.cpp
+    cli/private_x_server.cpp
+    cli/render_stack_command.cpp
     cli/validate_command.cpp
 )
-target_link_libraries(waymark_cli PUBLIC waymark_io waymark_model Qt6::Core Qt6::Gui)
+target_link_libraries(waymark_cli PUBLIC waymark_floor_scene waymark_io waymark_model Qt6::Core Qt6::Gui)
 waymark_defaults(waymark_cli)
 
 add_library(waymark_gui STATIC

@@ -13,3 +13,11 @@ waymark_defaults(waymark_editor_bench)
 add_executable(waymark_doorplate_bench doorplate_bench.cpp)
 target_link_libraries(waymark_doorplate_bench PRIVATE waymark_io benchmark::benchmark)
 waymark_defaults(waymark_doorplate_bench)
+# Issue #6: a week of 10 Hz pressure samples parsed and segmented; the floor stack's frame times.
+add_executable(waymark_floor_segmentation_bench floor_segmentation_bench.cpp)
+target_link_libraries(waymark_floor_segmentation_bench PRIVATE waymark_sim waymark_io benchmark::benchmark)
+waymark_defaults(waymark_floor_segmentation_bench)
+
+add_executable(waymark_floor_stack_bench floor_stack_bench.cpp)
+target_link_libraries(waymark_floor_stack_bench PRIVATE waymark_floor_stack Qt6::Test benchmark::benchmark)
+waymark_defaults(waymark_floor_stack_bench)

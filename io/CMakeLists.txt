@@ -14,6 +14,8 @@ add_library(waymark_io STATIC
     map_image_renderer.cpp
     pgm_image.cpp
     plate_logo.cpp
+    pressure_log.cpp
+    pressure_reference_json.cpp
     project_file.cpp
     project_summary.cpp
     ros_map.cpp

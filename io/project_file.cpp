@@ -2,6 +2,7 @@
 
 #include "doorplate_template_json.h"
 #include "json_fields.h"
+#include "pressure_reference_json.h"
 #include "ros_map.h"
 
 #include "model/project_validator.h"
@@ -247,6 +248,7 @@ Result<Project> projectFromJson(const QByteArray& json, const QString& path) {
     readList(fields, "switching_nodes", project.switchingNodes, readSwitchingNode);
     readList(fields, "connectors", project.connectors, readConnector);
     readDoorplateTemplates(fields, project.doorplateTemplates);
+    project.pressureReference = readPressureReference(root, fields);
     if (!error.isEmpty()) {
         const int colon = error.indexOf(QStringLiteral(": "));
         return Error{path, QStringLiteral("field %1").arg(error.left(colon)), error.mid(colon + 2), {}};
@@ -279,6 +281,9 @@ QByteArray projectToJson(const Project& project, const QString& projectPath) {
     if (!project.doorplateTemplates.empty())
         root.insert(QStringLiteral("doorplate_templates"),
                     doorplateTemplatesToJson(project.doorplateTemplates));
+    if (project.pressureReference)
+        root.insert(QStringLiteral("pressure_reference"),
+                    pressureReferenceToJson(*project.pressureReference));
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 

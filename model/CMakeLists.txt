@@ -6,18 +6,23 @@ add_library(waymark_model STATIC
     fleet_model.cpp
     doorplate_payload.cpp
     doorplate_template.cpp
+    floor_import.cpp
+    floor_segmentation.cpp
     geometry.cpp
     object_property.cpp
     occupancy_grid.cpp
     poi.cpp
+    pressure_drift.cpp
     project.cpp
     project_validator.cpp
     result.cpp
     scan_range.cpp
     vcard.cpp
     commands/doorplate_template_commands.cpp
+    vertical_localization.cpp
     commands/object_commands.cpp
     commands/set_placement_command.cpp
+    commands/set_pressure_reference_command.cpp
     commands/set_property_command.cpp
 )
 target_include_directories(waymark_model PUBLIC ${PROJECT_SOURCE_DIR})

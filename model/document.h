@@ -57,6 +57,8 @@ public:
     /// Adds, moves or (with nullopt) removes the placement of a switching node on a map.
     bool setPlacement(const QString& nodeId, const QString& mapId, std::optional<Pose2D> pose,
                       const QString& text = {});
+    /// Sets or (with nullopt) clears the project's pressure reference.
+    void setPressureReference(std::optional<PressureReference> reference);
     /// A fresh id for a new object: "poi-7", "sn-3", ...
     QString newId(ObjectKind kind) const;
 
@@ -75,6 +77,7 @@ public:
     /// Inserts (index >= 0, no template with t.id), replaces (a template with t.id exists) or, with
     /// `t` null, removes the template `id`. Returns the index it had or has.
     int applyDoorplateTemplate(const QString& id, std::optional<DoorplateTemplate> t, int index = -1);
+    void applyPressureReference(const std::optional<PressureReference>& reference);
 
 Q_SIGNALS:
     void changed(const waymark::Change& change);

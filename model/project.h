@@ -5,11 +5,13 @@
 #include "floor.h"
 #include "local_map.h"
 #include "poi.h"
+#include "pressure_reference.h"
 #include "switching_node.h"
 
 #include <QString>
 
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 namespace waymark {
@@ -38,6 +40,8 @@ public:
     std::vector<SwitchingNode> switchingNodes;
     std::vector<Connector> connectors;
     std::vector<DoorplateTemplate> doorplateTemplates; ///< by id; empty: the built-in defaults apply
+    /// The stationary barometer the floors' mean pressures refer to, when one was used.
+    std::optional<PressureReference> pressureReference;
 
     template <class T> std::vector<T>& objects();
     template <class T> const std::vector<T>& objects() const {

@@ -3,12 +3,14 @@ include(GoogleTest)
 
 set(WAYMARK_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
-# waymark_test(<name> SOURCES ... LIBS ... [WIDGETS]): one GoogleTest executable, each test registered
-# with ctest. WIDGETS tests get a real QApplication (they need the X server ctest runs under).
+# waymark_test(<name> SOURCES ... LIBS ... [WIDGETS] [MAIN main.cpp]): one GoogleTest executable, each
+# test registered with ctest. The default main is a QGuiApplication on the offscreen platform; WIDGETS
+# tests get a real QApplication (they need the X server ctest runs under); MAIN brings its own.
 function(waymark_test name)
-    cmake_parse_arguments(ARG "WIDGETS" "" "SOURCES;LIBS" ${ARGN})
-    add_executable(${name} ${ARG_SOURCES})
-    if(ARG_WIDGETS)
+    cmake_parse_arguments(ARG "WIDGETS" "MAIN" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES} ${ARG_MAIN})
+    if(ARG_MAIN)
+    elseif(ARG_WIDGETS)
         target_link_libraries(${name} PRIVATE waymark_test_main_widgets Qt6::Widgets)
     else()
         target_link_libraries(${name} PRIVATE waymark_test_main_offscreen)
@@ -78,11 +80,35 @@ add_dependencies(waymark_doorplates_cli_tests waymark)
 target_compile_definitions(waymark_doorplates_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:waymark>")
 
 # The doorplate designer's widget tests (a QApplication; ctest runs them under xvfb-run).
-add_executable(waymark_tag_designer_tests tag_designer/widget_test_main.cpp tag_designer/tag_designer_test.cpp
-                                          doorplates/doorplate_test_support.cpp support/test_files.cpp)
-target_include_directories(waymark_tag_designer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(waymark_tag_designer_tests PRIVATE waymark_tag_designer Qt6::Test GTest::gtest)
-target_compile_definitions(waymark_tag_designer_tests PRIVATE WAYMARK_TEST_DATA_DIR="${WAYMARK_TEST_DATA_DIR}"
-                                                              WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-waymark_defaults(waymark_tag_designer_tests)
-gtest_discover_tests(waymark_tag_designer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+waymark_test(waymark_tag_designer_tests
+    SOURCES tag_designer/tag_designer_test.cpp doorplates/doorplate_test_support.cpp
+    MAIN tag_designer/widget_test_main.cpp
+    LIBS waymark_tag_designer Qt6::Widgets)
+
+waymark_test(waymark_floors_tests
+    SOURCES floors/pressure_log_test.cpp floors/floor_segmentation_test.cpp floors/vertical_localization_test.cpp
+            floors/floor_import_test.cpp
+    LIBS waymark_sim waymark_io waymark_model)
+
+# The floor stack widgets and VTK rendering: a QApplication on the real (Xvfb) display with VTK's
+# OpenGL format, so ctest runs under xvfb-run.
+waymark_test(waymark_floor_stack_tests
+    SOURCES floor_stack/stack_layout_test.cpp floor_stack/floor_stack_view_test.cpp
+            floor_stack/pressure_plot_test.cpp floor_stack/floor_import_dialog_test.cpp
+            floor_stack/stack_image_test.cpp
+    MAIN floor_stack/widget_test_main.cpp
+    LIBS waymark_floor_stack waymark_sim waymark_io waymark_model Qt6::Widgets)
+
+waymark_test(waymark_floors_cli_tests
+    SOURCES cli/floors_cli_test.cpp
+    LIBS waymark_sim waymark_io)
+add_dependencies(waymark_floors_cli_tests waymark waymark-pressure-sim)
+target_compile_definitions(waymark_floors_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:waymark>"
+                                                            WAYMARK_PRESSURE_SIM="$<TARGET_FILE:waymark-pressure-sim>")
+
+# Qt 5 must stay out of the process (VTK's and OpenCV's Debian packages pull it in as dependencies).
+foreach(target waymark waymark_floor_stack_tests)
+    add_test(NAME no_qt5_in_${target}
+             COMMAND /bin/sh -c "ldd \"$1\" | grep -q libQt6Core && ! ldd \"$1\" | grep libQt5" sh
+                     $<TARGET_FILE:${target}>)
+endforeach()

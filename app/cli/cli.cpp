@@ -18,6 +18,8 @@ const std::vector<Command>& commands() {
          runDoorplates},
         {"markers", "Write verified ArUco ceiling markers for switching nodes to a PDF", runMarkers},
         {"tag", "Write one verified Data Matrix or QR code at exact size (PNG, SVG, PDF)", runTag},
+        {"floors", "Floors, their order and elevations from a barometric pressure log", runFloors},
+        {"render-stack", "Render the floor stack of a project to a PNG (VTK, offscreen)", runRenderStack},
     };
     return table;
 }

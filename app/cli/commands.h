@@ -12,5 +12,7 @@ int runMonitor(const QStringList& args);
 int runDoorplates(const QStringList& args);
 int runMarkers(const QStringList& args);
 int runTag(const QStringList& args);
+int runFloors(const QStringList& args);
+int runRenderStack(const QStringList& args);
 
 } // namespace waymark::cli
