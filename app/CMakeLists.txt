@@ -5,6 +5,10 @@ add_library(waymark_cli STATIC
     cli/export_command.cpp
     cli/map_info_command.cpp
     cli/validate_command.cpp
+    cli/align_command.cpp
+    cli/route_command.cpp
+    cli/topology_command.cpp
+    cli/topology_options.cpp
 )
 target_link_libraries(waymark_cli PUBLIC waymark_io waymark_model Qt6::Core Qt6::Gui)
 waymark_defaults(waymark_cli)

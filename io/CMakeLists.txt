@@ -9,6 +9,9 @@ add_library(waymark_io STATIC
     project_summary.cpp
     ros_map.cpp
     ros_map_yaml.cpp
+    route_json.cpp
+    schedule_json.cpp
+    topology_export.cpp
 )
 target_link_libraries(waymark_io PUBLIC waymark_model Qt6::Core Qt6::Gui PRIVATE yaml-cpp)
 waymark_defaults(waymark_io)

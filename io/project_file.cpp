@@ -2,6 +2,7 @@
 
 #include "json_fields.h"
 #include "ros_map.h"
+#include "schedule_json.h"
 
 #include "model/project_validator.h"
 
@@ -38,6 +39,7 @@ LocalMap readMap(JsonFields& f) {
     map.floorId = f.optionalString("floor");
     map.sourcePath = f.string("file");
     map.floorPlacement = f.optionalPose("placement");
+    map.scheduleId = f.optionalString("schedule");
     if (!f.failed() && map.sourcePath.isEmpty())
         f.fail(QStringLiteral("file: must name the map's YAML"));
     return map;
@@ -102,6 +104,7 @@ Connector readConnector(JsonFields& f) {
         c.nodeIds << nodes.at(i).toString();
     }
     c.travelTimeS = f.optionalNumber("travel_time_s").value_or(60.0);
+    c.scheduleId = f.optionalString("schedule");
     if (!f.failed() && c.travelTimeS < 0)
         f.fail(QStringLiteral("travel_time_s: must not be negative"));
     return c;
@@ -130,6 +133,8 @@ QJsonObject toJson(const LocalMap& m) {
         o.insert(QStringLiteral("floor"), m.floorId);
     if (m.floorPlacement)
         o.insert(QStringLiteral("placement"), poseToJson(*m.floorPlacement));
+    if (!m.scheduleId.isEmpty())
+        o.insert(QStringLiteral("schedule"), m.scheduleId);
     return o;
 }
 
@@ -166,11 +171,14 @@ QJsonObject toJson(const SwitchingNode& s) {
 }
 
 QJsonObject toJson(const Connector& c) {
-    return QJsonObject{{QStringLiteral("id"), c.id},
-                       {QStringLiteral("name"), c.name},
-                       {QStringLiteral("kind"), toString(c.kind)},
-                       {QStringLiteral("nodes"), QJsonArray::fromStringList(c.nodeIds)},
-                       {QStringLiteral("travel_time_s"), c.travelTimeS}};
+    QJsonObject o{{QStringLiteral("id"), c.id},
+                  {QStringLiteral("name"), c.name},
+                  {QStringLiteral("kind"), toString(c.kind)},
+                  {QStringLiteral("nodes"), QJsonArray::fromStringList(c.nodeIds)},
+                  {QStringLiteral("travel_time_s"), c.travelTimeS}};
+    if (!c.scheduleId.isEmpty())
+        o.insert(QStringLiteral("schedule"), c.scheduleId);
+    return o;
 }
 
 template <class T> QJsonArray listToJson(const std::vector<T>& list) {
@@ -236,6 +244,7 @@ Result<Project> projectFromJson(const QByteArray& json, const QString& path) {
     readList(fields, "pois", project.pois, readPoi);
     readList(fields, "switching_nodes", project.switchingNodes, readSwitchingNode);
     readList(fields, "connectors", project.connectors, readConnector);
+    project.schedules = readSchedules(fields);
     if (!error.isEmpty()) {
         const int colon = error.indexOf(QStringLiteral(": "));
         return Error{path, QStringLiteral("field %1").arg(error.left(colon)), error.mid(colon + 2), {}};
@@ -261,6 +270,8 @@ QByteArray projectToJson(const Project& project) {
                      {QStringLiteral("pois"), listToJson(project.pois)},
                      {QStringLiteral("switching_nodes"), listToJson(project.switchingNodes)},
                      {QStringLiteral("connectors"), listToJson(project.connectors)}};
+    if (!project.schedules.empty())
+        root.insert(QStringLiteral("schedules"), schedulesToJson(project.schedules));
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 

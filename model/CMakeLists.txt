@@ -3,13 +3,21 @@
 add_library(waymark_model STATIC
     connector.cpp
     document.cpp
+    edge_cost_schedule.cpp
     geometry.cpp
+    grid_planner.cpp
+    live_topology.cpp
+    map_alignment.cpp
     object_property.cpp
     occupancy_grid.cpp
     poi.cpp
     project.cpp
     project_validator.cpp
     result.cpp
+    router.cpp
+    topology.cpp
+    topology_builder.cpp
+    traversability_mask.cpp
     commands/object_commands.cpp
     commands/set_placement_command.cpp
     commands/set_property_command.cpp

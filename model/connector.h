@@ -20,6 +20,8 @@ struct Connector {
     ConnectorKind kind = ConnectorKind::Elevator;
     QStringList nodeIds; ///< switching node ids, one per floor served
     double travelTimeS = 60.0;
+    // The braces keep brace-initialised Connectors that stop before this member free of warnings.
+    QString scheduleId{}; ///< edge-cost schedule of the travel time; empty = none
 
     friend bool operator==(const Connector&, const Connector&) = default;
 };

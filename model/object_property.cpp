@@ -169,6 +169,8 @@ std::optional<QVariant> readMap(const LocalMap& m, Property property) {
         return QVariant(m.sourcePath);
     case Property::FloorPlacement:
         return m.floorPlacement ? QVariant::fromValue(*m.floorPlacement) : QVariant();
+    case Property::Schedule:
+        return QVariant(m.scheduleId);
     default:
         return std::nullopt;
     }
@@ -241,6 +243,8 @@ std::optional<QVariant> readConnector(const Connector& c, Property property) {
         return QVariant(c.nodeIds);
     case Property::TravelTimeS:
         return QVariant(c.travelTimeS);
+    case Property::Schedule:
+        return QVariant(c.scheduleId);
     default:
         return std::nullopt;
     }
@@ -323,6 +327,8 @@ QString toString(Property property) {
         return QStringLiteral("nodes");
     case Property::TravelTimeS:
         return QStringLiteral("travel_time_s");
+    case Property::Schedule:
+        return QStringLiteral("schedule");
     }
     return {};
 }
@@ -371,6 +377,8 @@ QString displayName(Property property) {
         return QStringLiteral("Switching nodes");
     case Property::TravelTimeS:
         return QStringLiteral("Travel time (s)");
+    case Property::Schedule:
+        return QStringLiteral("Cost schedule");
     }
     return {};
 }
@@ -380,7 +388,8 @@ std::vector<Property> propertiesOf(ObjectKind kind) {
     case ObjectKind::Floor:
         return {Property::Name, Property::Order, Property::ElevationM, Property::MeanPressureHpa};
     case ObjectKind::Map:
-        return {Property::Name, Property::FloorId, Property::SourcePath, Property::FloorPlacement};
+        return {Property::Name, Property::FloorId, Property::SourcePath, Property::FloorPlacement,
+                Property::Schedule};
     case ObjectKind::Poi:
         return {Property::Name,       Property::Category, Property::Pose,       Property::MapId,
                 Property::Department, Property::Room,     Property::Phone,      Property::Email,
@@ -388,7 +397,8 @@ std::vector<Property> propertiesOf(ObjectKind kind) {
     case ObjectKind::SwitchingNode:
         return {Property::Name, Property::TagId};
     case ObjectKind::Connector:
-        return {Property::Name, Property::ConnectorKind, Property::NodeIds, Property::TravelTimeS};
+        return {Property::Name, Property::ConnectorKind, Property::NodeIds, Property::TravelTimeS,
+                Property::Schedule};
     }
     return {};
 }
@@ -422,6 +432,23 @@ std::optional<QVariant> readProperty(const Project& project, ObjectKind kind, co
 
 bool writeProperty(Project& project, ObjectKind kind, const QString& id, Property property,
                    const QVariant& value) {
+    if (property == Property::Schedule) {
+        // A reference: only to a schedule the project has (or none).
+        const auto scheduleId = asString(value);
+        if (!scheduleId || (!scheduleId->isEmpty() && !project.schedule(*scheduleId)))
+            return false;
+        if (kind == ObjectKind::Map)
+            if (LocalMap* m = project.find<LocalMap>(id)) {
+                m->scheduleId = *scheduleId;
+                return true;
+            }
+        if (kind == ObjectKind::Connector)
+            if (Connector* c = project.find<Connector>(id)) {
+                c->scheduleId = *scheduleId;
+                return true;
+            }
+        return false;
+    }
     switch (kind) {
     case ObjectKind::Floor:
         if (Floor* f = project.find<Floor>(id))

@@ -14,8 +14,8 @@ namespace waymark {
 ///
 /// Value types in the QVariant: strings for text and for enumerations (category, connector kind, as
 /// their identifiers), int for Order and TagId, double for ElevationM and TravelTimeS, Pose2D for Pose,
-/// QStringList for NodeIds; MeanPressureHpa and FloorPlacement hold a double / Pose2D or a null
-/// QVariant when unset.
+/// QStringList for NodeIds, the schedule's id (or "") for Schedule; MeanPressureHpa and FloorPlacement hold a
+/// double / Pose2D or a null QVariant when unset.
 enum class Property {
     Name,
     Pose,
@@ -38,6 +38,7 @@ enum class Property {
     ConnectorKind,
     NodeIds,
     TravelTimeS,
+    Schedule, ///< a map's or connector's edge-cost schedule id; "" = none
 };
 
 QString toString(Property property);
@@ -52,7 +53,8 @@ std::optional<QVariant> readProperty(const Project& project, ObjectKind kind, co
                                      Property property);
 
 /// Writes a value. Returns false (and changes nothing) when the object does not exist, has no such
-/// property, or the value has the wrong type or is out of range (a negative tag id, an unknown category).
+/// property, or the value has the wrong type or is out of range (a negative tag id, an unknown category,
+/// a schedule the project does not have).
 bool writeProperty(Project& project, ObjectKind kind, const QString& id, Property property,
                    const QVariant& value);
 

@@ -57,6 +57,13 @@ const Poi* Project::poiByName(const QString& poiName) const {
     return nullptr;
 }
 
+const EdgeCostSchedule* Project::schedule(const QString& id) const {
+    for (const EdgeCostSchedule& s : schedules)
+        if (s.id == id)
+            return &s;
+    return nullptr;
+}
+
 std::vector<const Poi*> Project::poisOnMap(const QString& mapId) const {
     std::vector<const Poi*> out;
     for (const Poi& p : pois)

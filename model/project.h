@@ -1,6 +1,7 @@
 #pragma once
 
 #include "connector.h"
+#include "edge_cost_schedule.h"
 #include "floor.h"
 #include "local_map.h"
 #include "poi.h"
@@ -36,6 +37,7 @@ public:
     std::vector<Poi> pois;
     std::vector<SwitchingNode> switchingNodes;
     std::vector<Connector> connectors;
+    std::vector<EdgeCostSchedule> schedules; ///< referred to by maps and connectors
 
     template <class T> std::vector<T>& objects();
     template <class T> const std::vector<T>& objects() const {
@@ -63,6 +65,7 @@ public:
     QString uniqueId(const QString& prefix) const;
 
     const Poi* poiByName(const QString& name) const;
+    const EdgeCostSchedule* schedule(const QString& id) const;
     std::vector<const Poi*> poisOnMap(const QString& mapId) const;
     std::vector<const SwitchingNode*> switchingNodesOnMap(const QString& mapId) const;
     std::vector<const LocalMap*> mapsOnFloor(const QString& floorId) const;

@@ -95,6 +95,22 @@ void checkAnnotationOnMap(const Project& project, ObjectKind kind, const QString
     }
 }
 
+// Schedules are not objects of their own kind (the project file reader checks their ids and windows);
+// a dangling reference is reported on the map or connector that makes it.
+void checkScheduleReferences(const Project& project, std::vector<Problem>& out) {
+    QSet<QString> ids;
+    for (const EdgeCostSchedule& s : project.schedules)
+        ids.insert(s.id);
+    for (const LocalMap& m : project.maps)
+        if (!m.scheduleId.isEmpty() && !ids.contains(m.scheduleId))
+            add(out, Error, ObjectKind::Map, m.id,
+                QStringLiteral("uses schedule “%1”, which does not exist").arg(m.scheduleId));
+    for (const Connector& c : project.connectors)
+        if (!c.scheduleId.isEmpty() && !ids.contains(c.scheduleId))
+            add(out, Error, ObjectKind::Connector, c.id,
+                QStringLiteral("uses schedule “%1”, which does not exist").arg(c.scheduleId));
+}
+
 } // namespace
 
 QString Problem::toString(const Project& project) const {
@@ -143,6 +159,7 @@ std::vector<Problem> checkIntegrity(const Project& project) {
             if (!project.find<SwitchingNode>(nodeId))
                 add(out, Error, ObjectKind::Connector, c.id,
                     QStringLiteral("joins switching node “%1”, which does not exist").arg(nodeId));
+    checkScheduleReferences(project, out);
     return out;
 }
 

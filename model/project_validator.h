@@ -15,6 +15,8 @@ struct Problem {
     QString id; ///< the object the problem is about
     QString message;
 
+    friend bool operator==(const Problem&, const Problem&) = default;
+
     /// "error: POI “Lab” (poi-3): outside map “icu”".
     QString toString(const Project& project) const;
 };

@@ -11,6 +11,10 @@ const std::vector<Command>& commands() {
         {"map-info", "Size, resolution, origin and cell counts of a ROS map YAML", runMapInfo},
         {"validate", "Check a project: files, ids, names, annotations inside their maps", runValidate},
         {"export", "Write annotated map images and a JSON summary of a project", runExport},
+        {"route", "Plan the fastest route between two POIs at a departure time", runRoute},
+        {"topology", "Write the global topology as JSON, GraphViz DOT or Nav2 route-graph GeoJSON",
+         runTopology},
+        {"align", "Place each floor's maps in one frame from their shared tags", runAlign},
     };
     return table;
 }

@@ -8,5 +8,8 @@ namespace waymark::cli {
 int runMapInfo(const QStringList& args);
 int runValidate(const QStringList& args);
 int runExport(const QStringList& args);
+int runRoute(const QStringList& args);
+int runTopology(const QStringList& args);
+int runAlign(const QStringList& args);
 
 } // namespace waymark::cli

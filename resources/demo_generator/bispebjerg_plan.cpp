@@ -233,6 +233,20 @@ FloorPlan groundFloorPlan() {
     p.fill({104.1, kCorridorNorth + 0.1, kWidth - kOuter, kNorthBack}, Surface::Hidden);
     p.wallH(104.0, kWidth - kOuter, kNorthBack);
     p.wallV(104.0, kCorridorNorth, kNorthBack);
+
+    // The supply tunnel behind the south rooms, from a door in the entrance hall's east wall to the goods
+    // reception, where deliveries come in; from there a door leads up through the dispatch office to the
+    // service corridor. The second way between the hall and the corridor.
+    p.fill({53.1, 3.3, 84.0, 5.7}, Surface::Free);
+    p.wallH(53.0, 84.0, 3.2);
+    p.wallH(53.0, 84.0, 5.8);
+    p.doorV(53.0, 4.5);
+    p.fill({84.1, kOuter, 89.9, kSouthBack - 0.1}, Surface::Free);
+    p.wallV(84.0, kOuter, kSouthBack);
+    p.wallV(90.0, kOuter, kSouthBack);
+    p.doorV(84.0, 4.5);
+    p.doorH(87.0, kSouthBack);
+    p.fill({88.4, 1.0, 89.6, 2.4}, Surface::Wall); // pallets waiting to be unpacked
     return p;
 }
 

@@ -9,8 +9,9 @@ namespace waymark::demo {
 /// Mammography wing), the Offices and the Acute Medical Attention unit with its entrance.
 FloorPlan firstFloorPlan();
 
-/// The ground floor below it: clinics, the main entrance hall with the same elevators, and a service
-/// corridor with pharmacy, central storage, kitchen and the robots' charging niche.
+/// The ground floor below it: clinics, the main entrance hall with the same elevators, a service corridor
+/// with pharmacy, central storage, kitchen and the robots' charging niche, and a supply tunnel behind the
+/// south rooms from the entrance hall to the goods reception (a second way between hall and corridor).
 FloorPlan groundFloorPlan();
 
 } // namespace waymark::demo

@@ -55,8 +55,16 @@ const std::vector<MapSpec>& mapSpecs() {
         {"offices", "Offices", "first", {{51, 0, 85, 21.5}, {53, 21.5, 85, 40}}, {68.0, 20.0, -0.08}, 0.05},
         {"ama", "Acute Medical Attention", "first", {{79, 0, 112.6, 40}}, {96.0, 20.0, kPi / 2}, 0.1},
         {"mammography", "Mammography", "first", {{33, 23, 53.2, 40}}, {43.0, 33.0, -0.5}, 0.05},
-        {"entrance", "Entrance Hall", "ground", {{0, 0, 60, 40}}, {30.0, 15.0, 0.12}, 0.1},
-        {"service", "Service Corridor", "ground", {{54, 0, 112, 40}}, {83.0, 20.0, -1.2}, 0.1},
+        // The supply tunnel runs behind the south rooms of the ground floor (y 3.3..5.7): the Entrance Hall
+        // and the Service Corridor see only its ends, where their switching nodes are.
+        {"entrance", "Entrance Hall", "ground", {{0, 9.3, 60, 40}, {0, 0, 56, 9.3}}, {30.0, 15.0, 0.12}, 0.1},
+        {"service",
+         "Service Corridor",
+         "ground",
+         {{54, 9.3, 112, 40}, {84, 0, 112, 9.3}},
+         {83.0, 20.0, -1.2},
+         0.1},
+        {"tunnel", "Supply Tunnel", "ground", {{52, 2.4, 86.5, 6.6}}, {69.0, 4.5, 0.06}, 0.05},
     };
     return specs;
 }
@@ -180,6 +188,15 @@ const std::vector<PoiSpec>& poiSpecs() {
          "",
          "",
          "24/7"},
+        {"Goods Reception",
+         "service",
+         {87.0, 5.0, -kPi / 2},
+         PoiCategory::Storage,
+         "Logistics",
+         "60.0.87",
+         "+45 3863 5187",
+         "goods@bispebjerg-demo.example",
+         "Mon-Fri 06:00-14:00"},
     };
     return specs;
 }
@@ -192,6 +209,8 @@ const std::vector<NodeSpec>& nodeSpecs() {
         {"sn-4", "Elevator lobby, 1st floor", 4, {46.5, 24.5, kPi / 2}, {"waiting", "mammography"}},
         {"sn-11", "Elevator lobby, ground floor", 11, {46.5, 24.5, kPi / 2}, {"entrance"}},
         {"sn-12", "Entrance Hall / Service Corridor", 12, {57.0, 20.0, 0.0}, {"entrance", "service"}},
+        {"sn-13", "Entrance Hall / Supply Tunnel", 13, {54.6, 4.5, 0.0}, {"entrance", "tunnel"}},
+        {"sn-14", "Supply Tunnel / Goods Reception", 14, {85.2, 4.5, kPi}, {"tunnel", "service"}},
     };
     return specs;
 }
@@ -291,6 +310,13 @@ const MapSpec& specOf(const char* id) {
 
 } // namespace
 
+std::vector<std::pair<QString, Pose2D>> demoMapFrames() {
+    std::vector<std::pair<QString, Pose2D>> frames;
+    for (const MapSpec& s : mapSpecs())
+        frames.emplace_back(QString::fromLatin1(s.id), s.frameInBuilding);
+    return frames;
+}
+
 Status writeDemoHospital(const QString& dirPath) {
     const QDir dir(dirPath);
     if (!QDir().mkpath(dir.filePath(QStringLiteral("maps"))))
@@ -348,6 +374,13 @@ Status writeDemoHospital(const QString& dirPath) {
                                     ConnectorKind::Elevator,
                                     {QStringLiteral("sn-11"), QStringLiteral("sn-4")},
                                     40.0}};
+    // The morning supply run fills the tunnel with carts: on weekdays from 9 to 10 a robot takes three
+    // times as long through it, and goes round by the corridor instead.
+    project.schedules = {EdgeCostSchedule{QStringLiteral("tunnel-rush"),
+                                          QStringLiteral("Supply tunnel, morning supply run"),
+                                          {ScheduleWindow{0x1f, 9 * 60, 10 * 60, 3.0}}}};
+    project.maps[std::size_t(project.indexOf<LocalMap>(QStringLiteral("tunnel")))].scheduleId =
+        QStringLiteral("tunnel-rush");
 
     return writeProjectFile(dir.filePath(QStringLiteral("bispebjerg.waymark")), project);
 }

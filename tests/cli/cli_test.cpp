@@ -110,7 +110,7 @@ TEST(Cli, MapInfoOnBadInputExitsOneWithTheReason) {
 TEST(Cli, ValidateTheDemo) {
     const CliRun r = runWaymark({QStringLiteral("validate"), demoProject()});
     EXPECT_EQ(r.exitCode, 0) << r.out.toStdString() << r.err.toStdString();
-    EXPECT_TRUE(r.out.contains(QStringLiteral("valid: 2 floor(s), 7 map(s)")));
+    EXPECT_TRUE(r.out.contains(QStringLiteral("valid: 2 floor(s), 8 map(s)")));
     const CliRun j = runWaymark({QStringLiteral("validate"), demoProject(), QStringLiteral("--json")});
     EXPECT_TRUE(json(j.out).value(QStringLiteral("valid")).toBool());
 }
@@ -169,8 +169,8 @@ TEST(Cli, ExportTheDemo) {
     for (const char* key : {"floors", "maps", "pois", "switching_nodes"})
         EXPECT_TRUE(summary.value(QLatin1String(key)).isArray()) << key;
     const QJsonArray maps = summary.value(QStringLiteral("maps")).toArray();
-    EXPECT_EQ(maps.size(), 7);
-    EXPECT_EQ(summary.value(QStringLiteral("pois")).toArray().size(), 13);
+    EXPECT_EQ(maps.size(), 8);
+    EXPECT_EQ(summary.value(QStringLiteral("pois")).toArray().size(), 14);
     for (const QJsonValue& m : maps) {
         const QString id = m.toObject().value(QStringLiteral("id")).toString();
         const QImage img(out.filePath(QStringLiteral("maps/%1.png").arg(id)));
