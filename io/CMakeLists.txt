@@ -9,6 +9,7 @@ add_library(waymark_io STATIC
     project_summary.cpp
     ros_map.cpp
     ros_map_yaml.cpp
+    route_image.cpp
     route_json.cpp
     schedule_json.cpp
     topology_export.cpp

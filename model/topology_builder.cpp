@@ -310,7 +310,9 @@ void TopologyBuilder::computePaths(MapCache& cache, const std::vector<std::vecto
                     points->push_back(to.position);
                 if (!sourceFirst)
                     std::reverse(points->begin(), points->end());
-                path.lengthM = from.snap.offsetM + found[k]->lengthCells() * resolution + to.snap.offsetM;
+                // Summed in an order that does not depend on which end the search started from, so a
+                // path searched from either end has the very same length.
+                path.lengthM = (from.snap.offsetM + to.snap.offsetM) + found[k]->lengthCells() * resolution;
                 path.points = std::move(points);
             }
             cache.paths.insert(pairKey(from.id, to.id), std::move(path));

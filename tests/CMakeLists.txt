@@ -30,8 +30,13 @@ waymark_test(waymark_io_tests
             io/project_file_test.cpp io/map_image_renderer_test.cpp
     LIBS waymark_io opencv_core opencv_imgcodecs)
 
+waymark_test(waymark_topology_tests
+    SOURCES topology/grid_planner_test.cpp topology/edge_cost_schedule_test.cpp topology/router_test.cpp
+            topology/topology_builder_test.cpp topology/demo_topology_test.cpp
+    LIBS waymark_demo waymark_io)
+
 waymark_test(waymark_cli_tests
-    SOURCES cli/cli_test.cpp cli/demo_hospital_test.cpp
+    SOURCES cli/cli_test.cpp cli/demo_hospital_test.cpp cli/topology_cli_test.cpp
     LIBS waymark_demo waymark_io)
 add_dependencies(waymark_cli_tests waymark)
 target_compile_definitions(waymark_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:waymark>")

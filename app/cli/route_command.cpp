@@ -3,13 +3,16 @@
 #include "commands.h"
 #include "topology_options.h"
 
+#include "io/route_image.h"
 #include "io/route_json.h"
 #include "model/router.h"
 #include "model/topology_builder.h"
 
 #include <QDateTime>
+#include <QDir>
 #include <QJsonDocument>
 #include <QRegularExpression>
+#include <QSaveFile>
 
 #include <cmath>
 
@@ -52,8 +55,13 @@ int runRoute(const QStringList& args) {
                                  QStringLiteral("Departure weekday: mon, tue, ... sun (default: today)."),
                                  QStringLiteral("day"));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the route as JSON."));
+    const QCommandLineOption images(
+        QStringLiteral("images"),
+        QStringLiteral("Also write <dir>/leg-<n>-<map>.png: each local leg's map with "
+                       "its path drawn."),
+        QStringLiteral("dir"));
     const TopologyOptions topologyOptions;
-    parser.addOptions({from, to, at, day, json});
+    parser.addOptions({from, to, at, day, json, images});
     topologyOptions.addTo(parser);
     parser.addPositionalArgument(QStringLiteral("project"),
                                  QStringLiteral("A Waymark project file (.waymark)."));
@@ -122,6 +130,26 @@ int runRoute(const QStringList& args) {
         return Failed;
     }
     const Route& r = route.value();
+    if (parser.isSet(images)) {
+        const QDir dir(parser.value(images));
+        if (!QDir().mkpath(dir.path())) {
+            err() << "waymark route: cannot create " << dir.path() << '\n';
+            return UsageOrIo;
+        }
+        for (std::size_t i = 0; i < r.legs.size(); ++i) {
+            const RouteLeg& leg = r.legs[i];
+            const LocalMap* map = project.find<LocalMap>(leg.mapId);
+            if (leg.kind != RouteLeg::Kind::Local || !map || !map->grid)
+                continue;
+            const QString file = dir.filePath(QStringLiteral("leg-%1-%2.png").arg(i + 1).arg(leg.mapId));
+            QSaveFile out(file);
+            if (!out.open(QIODevice::WriteOnly) || !renderRouteLeg(project, *map, leg).save(&out, "PNG") ||
+                !out.commit()) {
+                err() << "waymark route: cannot write " << file << '\n';
+                return UsageOrIo;
+            }
+        }
+    }
     if (parser.isSet(json)) {
         out() << QJsonDocument(routeToJson(r)).toJson(QJsonDocument::Indented);
         return Success;
