@@ -90,10 +90,11 @@ QByteArray topologyToJson(const Topology& t, const Project& project) {
             if (e.path)
                 o.insert(QStringLiteral("path"), pathJson(*e.path));
         } else if (e.kind == TopologyEdge::Kind::Connector) {
-            o.insert(QStringLiteral("connector"), e.connectorId);
-            o.insert(QStringLiteral("travel_time_s"), e.travelTimeS);
-            if (!e.scheduleId.isEmpty())
-                o.insert(QStringLiteral("schedule"), e.scheduleId);
+            const TopologyConnector& c = t.connectors[std::size_t(e.connector)];
+            o.insert(QStringLiteral("connector"), c.id);
+            o.insert(QStringLiteral("travel_time_s"), c.travelTimeS);
+            if (!c.scheduleId.isEmpty())
+                o.insert(QStringLiteral("schedule"), c.scheduleId);
         }
         edges.append(o);
     }
@@ -139,9 +140,10 @@ QByteArray topologyToDot(const Topology& t, const Project& project) {
             s << " [style=dashed]";
             break;
         case TopologyEdge::Kind::Connector: {
-            const Connector* c = project.find<Connector>(e.connectorId);
-            const QString name = c && !c->name.isEmpty() ? c->name : e.connectorId;
-            s << " [style=bold, label=" << dotQuoted(QStringLiteral("%1, %2 s").arg(name).arg(e.travelTimeS))
+            const TopologyConnector& c = t.connectors[std::size_t(e.connector)];
+            s << " [style=bold, label="
+              << dotQuoted(
+                     QStringLiteral("%1, %2 s").arg(c.name.isEmpty() ? c.id : c.name).arg(c.travelTimeS))
               << "]";
             break;
         }
@@ -181,9 +183,10 @@ QByteArray topologyToGeoJson(const Topology& t, const RouterOptions& options) {
             metadata.insert(QStringLiteral("map"), t.maps[std::size_t(e.map)].id);
             metadata.insert(QStringLiteral("length_m"), mm(e.lengthM));
         } else if (e.kind == TopologyEdge::Kind::Connector) {
-            cost = e.travelTimeS;
-            schedule = e.scheduleId;
-            metadata.insert(QStringLiteral("connector"), e.connectorId);
+            const TopologyConnector& c = t.connectors[std::size_t(e.connector)];
+            cost = c.travelTimeS;
+            schedule = c.scheduleId;
+            metadata.insert(QStringLiteral("connector"), c.id);
         }
         if (!schedule.isEmpty())
             metadata.insert(QStringLiteral("schedule"), schedule);

@@ -21,21 +21,24 @@ struct GridPath {
 
 /// Shortest paths on a TraversabilityMask: 8-connected over Free cells, a diagonal step only where both
 /// cells it passes between are Free too (no corner cutting). Step costs are integers in the ratio
-/// 577 / 408 = 1.4142157 (sqrt 2 within 1.5e-6), so equal-cost ties are exact, the octile heuristic is
-/// consistent, and the open list is a bucket queue. The planner keeps its work arrays between searches
-/// (reset in time proportional to the cells a search touched), so reuse one planner for many searches.
+/// 577 / 408 = 1.4142157 (sqrt 2 within 1.5e-6), so equal-cost ties are exact and the octile heuristic is
+/// consistent. One-to-one searches are A* with jump point pruning (optimal on uniform-cost grids, and
+/// expanding only the cells where a shortest path can turn); one-to-many searches are Dijkstra over a
+/// bucket queue. The planner keeps its work arrays between searches (reset in time proportional to the
+/// cells a search touched), so reuse one planner for many searches.
 class GridPlanner {
 public:
     static constexpr std::uint32_t kStraightCost = 408;
     static constexpr std::uint32_t kDiagonalCost = 577;
 
-    /// A* from `from` to `to`. Nullopt when no path exists or an end is not a Free cell.
+    /// A shortest path from `from` to `to` (A* with jump points). Nullopt when there is none or an end is
+    /// not a Free cell.
     std::optional<GridPath> findPath(const TraversabilityMask& mask, CellIndex from, CellIndex to);
     /// Dijkstra from `from`, stopping once every target is settled: one result per target, in order.
     std::vector<std::optional<GridPath>> findPaths(const TraversabilityMask& mask, CellIndex from,
                                                    const std::vector<CellIndex>& targets);
 
-    /// Cells expanded by the last search.
+    /// Cells expanded by the last search (jump points for findPath).
     std::size_t lastExpansions() const { return m_expansions; }
 
     /// The octile distance in step units: the cost of the shortest path on an obstacle-free grid.
@@ -43,8 +46,8 @@ public:
 
 private:
     void prepare(const TraversabilityMask& mask);
-    template <bool AStar>
-    void search(const TraversabilityMask& mask, std::size_t start, CellIndex goal, std::size_t targetsLeft);
+    void dijkstra(const TraversabilityMask& mask, std::size_t start, std::size_t targetsLeft);
+    void jumpPointSearch(const TraversabilityMask& mask, std::size_t start, CellIndex goal);
     GridPath extract(const TraversabilityMask& mask, std::size_t start, std::size_t goal) const;
     void reset();
 

@@ -38,6 +38,10 @@ Router::Router(const Topology& topology, const std::vector<EdgeCostSchedule>& sc
     }
     m_fastestRate = minMultiplier / m_options.speedMps;
 
+    std::vector<int> mapProfile;
+    for (const TopologyMap& m : topology.maps)
+        mapProfile.push_back(profileOf.value(m.scheduleId, -1));
+
     // Both directions of every edge, grouped by source node (compressed rows).
     const std::size_t n = topology.nodes.size();
     std::vector<int> degree(n + 1, 0);
@@ -49,6 +53,19 @@ Router::Router(const Topology& topology, const std::vector<EdgeCostSchedule>& sc
     for (std::size_t i = 0; i < n; ++i)
         m_firstArc[i + 1] = m_firstArc[i] + degree[i];
     m_arcs.resize(std::size_t(m_firstArc[n]));
+    QHash<QString, int> floorIndex;
+    m_nodes.reserve(n);
+    for (const TopologyNode& node : topology.nodes) {
+        const QString& floorId = topology.maps[std::size_t(node.map)].floorId;
+        int floor = -1;
+        if (!floorId.isEmpty()) {
+            floor = floorIndex.value(floorId, int(floorIndex.size()));
+            floorIndex.insert(floorId, floor);
+        }
+        m_nodes.push_back({node.map, floor, node.kind == TopologyNode::Kind::Poi,
+                           node.floorPosition.has_value(), node.position,
+                           node.floorPosition.value_or(Point2D{})});
+    }
     std::vector<int> fill(m_firstArc.begin(), m_firstArc.end() - 1);
     for (int e = 0; e < int(topology.edges.size()); ++e) {
         const TopologyEdge& edge = topology.edges[std::size_t(e)];
@@ -56,18 +73,20 @@ Router::Router(const Topology& topology, const std::vector<EdgeCostSchedule>& sc
         double nominal = 0.0;
         switch (edge.kind) {
         case TopologyEdge::Kind::Local:
-            profile = profileOf.value(topology.maps[std::size_t(edge.map)].scheduleId, -1);
+            profile = mapProfile[std::size_t(edge.map)];
             nominal = edge.lengthM / m_options.speedMps;
             break;
         case TopologyEdge::Kind::Connector:
-            profile = profileOf.value(edge.scheduleId, -1);
-            nominal = edge.travelTimeS;
+            profile = profileOf.value(topology.connectors[std::size_t(edge.connector)].scheduleId, -1);
+            nominal = topology.connectors[std::size_t(edge.connector)].travelTimeS;
             break;
         case TopologyEdge::Kind::Link:
             break;
         }
-        m_arcs[std::size_t(fill[std::size_t(edge.a)]++)] = {edge.b, e, profile, nominal};
-        m_arcs[std::size_t(fill[std::size_t(edge.b)]++)] = {edge.a, e, profile, nominal};
+        m_arcs[std::size_t(fill[std::size_t(edge.a)]++)] = {edge.b, e, profile,
+                                                            m_nodes[std::size_t(edge.b)].poi, nominal};
+        m_arcs[std::size_t(fill[std::size_t(edge.b)]++)] = {edge.a, e, profile,
+                                                            m_nodes[std::size_t(edge.a)].poi, nominal};
     }
     m_arrival.assign(n, kInfinity);
     m_parentArc.assign(n, -1);
@@ -75,15 +94,13 @@ Router::Router(const Topology& topology, const std::vector<EdgeCostSchedule>& sc
 }
 
 double Router::heuristic(int node, int goal) const {
-    const TopologyNode& a = m_topology.nodes[std::size_t(node)];
-    const TopologyNode& g = m_topology.nodes[std::size_t(goal)];
+    const NodeInfo& a = m_nodes[std::size_t(node)];
+    const NodeInfo& g = m_nodes[std::size_t(goal)];
     double d = 0.0;
     if (a.map == g.map)
         d = distance(a.position, g.position);
-    else if (a.floorPosition && g.floorPosition &&
-             m_topology.maps[std::size_t(a.map)].floorId == m_topology.maps[std::size_t(g.map)].floorId &&
-             !m_topology.maps[std::size_t(a.map)].floorId.isEmpty())
-        d = distance(*a.floorPosition, *g.floorPosition);
+    else if (a.placed && g.placed && a.floor >= 0 && a.floor == g.floor)
+        d = distance(a.floorPosition, g.floorPosition);
     return d * m_fastestRate;
 }
 
@@ -130,13 +147,12 @@ Result<Route> Router::route(const QString& fromPoiId, const QString& toPoiId, We
             found = true;
             break;
         }
-        if (e.node != start && m_topology.nodes[std::size_t(e.node)].kind == TopologyNode::Kind::Poi)
+        if (e.node != start && m_nodes[std::size_t(e.node)].poi)
             continue;
         const WeekTime now = departure + e.g;
         for (int a = m_firstArc[std::size_t(e.node)]; a < m_firstArc[std::size_t(e.node) + 1]; ++a) {
             const Arc& arc = m_arcs[std::size_t(a)];
-            const TopologyNode& to = m_topology.nodes[std::size_t(arc.to)];
-            if (to.kind == TopologyNode::Kind::Poi && arc.to != goal)
+            if (arc.toPoi && arc.to != goal)
                 continue;
             const double dt = arc.profile < 0
                                   ? arc.nominalS
@@ -201,7 +217,7 @@ Route Router::makeRoute(int start, int goal, WeekTime departure) const {
                     std::reverse(leg.path.begin(), leg.path.end());
             }
         } else {
-            leg.connectorId = edge.connectorId;
+            leg.connectorId = m_topology.connectors[std::size_t(edge.connector)].id;
         }
         // Two drives in a row on one map (an equally short way through a switching node on it) are one
         // leg: the route only lists the nodes where it changes maps.

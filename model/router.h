@@ -71,7 +71,17 @@ private:
         int to;
         int edge;
         int profile;     ///< index into m_profiles, -1 when the edge has no schedule
+        bool toPoi;      ///< only the goal is entered among POIs
         double nominalS; ///< at multiplier 1
+    };
+    // What the search reads of each node, packed (the topology's nodes carry names and ids).
+    struct NodeInfo {
+        int map;
+        int floor; ///< index among the floor ids, -1 when the map has none
+        bool poi;
+        bool placed; ///< floorPosition is known
+        Point2D position;
+        Point2D floorPosition;
     };
 
     double heuristic(int node, int goal) const;
@@ -85,6 +95,7 @@ private:
     double m_fastestRate = 1.0; ///< seconds per metre at the smallest multiplier
     std::vector<int> m_firstArc;
     std::vector<Arc> m_arcs;
+    std::vector<NodeInfo> m_nodes;
 
     // Search state, reused between queries; valid where m_stamp equals m_query.
     mutable std::vector<double> m_arrival;

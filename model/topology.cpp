@@ -4,9 +4,8 @@ namespace waymark {
 
 bool operator==(const TopologyEdge& x, const TopologyEdge& y) {
     const bool samePath = x.path == y.path || (x.path && y.path && *x.path == *y.path);
-    return x.kind == y.kind && x.a == y.a && x.b == y.b && x.map == y.map && x.connectorId == y.connectorId &&
-           x.scheduleId == y.scheduleId && x.lengthM == y.lengthM && x.travelTimeS == y.travelTimeS &&
-           samePath;
+    return x.kind == y.kind && x.a == y.a && x.b == y.b && x.map == y.map && x.connector == y.connector &&
+           x.lengthM == y.lengthM && samePath;
 }
 
 void Topology::reindex() {

@@ -50,15 +50,23 @@ struct TopologyEdge {
     Kind kind = Kind::Local;
     int a = -1; ///< node indices
     int b = -1;
-    int map = -1;             ///< Local: index of the map
-    QString connectorId;      ///< Connector: the connector's id
-    QString scheduleId;       ///< Connector: its schedule (local edges use their map's)
-    double lengthM = 0.0;     ///< Local: length of the grid path
-    double travelTimeS = 0.0; ///< Connector: nominal travel time
+    int map = -1;         ///< Local: index into Topology::maps
+    int connector = -1;   ///< Connector: index into Topology::connectors
+    double lengthM = 0.0; ///< Local: length of the grid path
     /// Local: the path in the map's frame, from node a's position to node b's.
     std::shared_ptr<const std::vector<Point2D>> path;
 
     friend bool operator==(const TopologyEdge& x, const TopologyEdge& y);
+};
+
+/// An elevator, stairs or ramp as the topology sees it.
+struct TopologyConnector {
+    QString id;
+    QString name;
+    QString scheduleId; ///< empty = none
+    double travelTimeS = 0.0;
+
+    friend bool operator==(const TopologyConnector&, const TopologyConnector&) = default;
 };
 
 /// The global topology (DESIGN.md §1): POIs and switching node placements; every pair of nodes on a map
@@ -69,6 +77,7 @@ struct Topology {
     std::vector<TopologyNode> nodes;
     std::vector<TopologyMap> maps;
     std::vector<TopologyEdge> edges;
+    std::vector<TopologyConnector> connectors;
     /// Pairs without a grid path, nodes a robot cannot stand on, maps no switching node joins.
     std::vector<Problem> problems;
 
@@ -85,7 +94,8 @@ struct Topology {
     std::size_t countEdges(TopologyEdge::Kind kind) const;
 
     friend bool operator==(const Topology& x, const Topology& y) {
-        return x.nodes == y.nodes && x.maps == y.maps && x.edges == y.edges && x.problems == y.problems;
+        return x.nodes == y.nodes && x.maps == y.maps && x.edges == y.edges && x.connectors == y.connectors &&
+               x.problems == y.problems;
     }
 
 private:

@@ -72,6 +72,10 @@ Snap snapToGrid(const OccupancyGrid& grid, const TraversabilityMask& mask, const
                                                                          : SnapFailure::TooClose};
 }
 
+// Up to this many missing paths from one node, one jump point search each (a fraction of a millisecond
+// on a building-sized map); beyond, one Dijkstra to all of them (which settles the whole map).
+constexpr int kJumpPointSearchLimit = 64;
+
 QString pairKey(const QString& a, const QString& b) {
     return a < b ? a + QChar(0x1f) + b : b + QChar(0x1f) + a;
 }
@@ -260,7 +264,7 @@ void TopologyBuilder::computePaths(MapCache& cache, const std::vector<std::vecto
     const double resolution = cache.grid ? cache.grid->resolution() : 0.0;
 
     for (;;) {
-        // One search from the node with the most missing paths finds all of them: a moved node costs one.
+        // The node with the most missing paths first: a moved node's paths are all searched from it.
         const std::size_t source = std::size_t(std::max_element(count.begin(), count.end()) - count.begin());
         if (n == 0 || count[source] == 0)
             break;
@@ -279,16 +283,19 @@ void TopologyBuilder::computePaths(MapCache& cache, const std::vector<std::vecto
                     targets.push_back(*cell);
                     slot.push_back(k);
                 }
-            if (targets.size() == 1) {
-                found[slot[0]] = m_planner.findPath(*cache.mask, *from.snap.cell, targets[0]);
-                ++m_stats.searches;
-            } else if (!targets.empty()) {
+            if (targets.size() <= std::size_t(kJumpPointSearchLimit)) {
+                for (std::size_t k = 0; k < targets.size(); ++k) {
+                    found[slot[k]] = m_planner.findPath(*cache.mask, *from.snap.cell, targets[k]);
+                    ++m_stats.searches;
+                    m_stats.cellsExpanded += m_planner.lastExpansions();
+                }
+            } else {
                 auto results = m_planner.findPaths(*cache.mask, *from.snap.cell, targets);
                 for (std::size_t k = 0; k < results.size(); ++k)
                     found[slot[k]] = std::move(results[k]);
                 ++m_stats.searches;
+                m_stats.cellsExpanded += m_planner.lastExpansions();
             }
-            m_stats.cellsExpanded += targets.empty() ? 0 : m_planner.lastExpansions();
         }
 
         for (std::size_t k = 0; k < partners.size(); ++k) {
@@ -446,7 +453,9 @@ Topology TopologyBuilder::build(const Project& project, const QSet<QString>* cha
             }
     }
     // Connectors: any two of their switching nodes, from any placement to any placement.
-    for (const Connector& c : project.connectors)
+    for (const Connector& c : project.connectors) {
+        const int connector = int(t.connectors.size());
+        t.connectors.push_back({c.id, c.name, c.scheduleId, c.travelTimeS});
         for (qsizetype i = 0; i < c.nodeIds.size(); ++i)
             for (qsizetype j = i + 1; j < c.nodeIds.size(); ++j)
                 for (const int a : nodesOfObject.value(c.nodeIds[i]))
@@ -455,11 +464,10 @@ Topology TopologyBuilder::build(const Project& project, const QSet<QString>* cha
                         edge.kind = TopologyEdge::Kind::Connector;
                         edge.a = a;
                         edge.b = b;
-                        edge.connectorId = c.id;
-                        edge.scheduleId = c.scheduleId;
-                        edge.travelTimeS = c.travelTimeS;
+                        edge.connector = connector;
                         t.edges.push_back(std::move(edge));
                     }
+    }
 
     // Maps that no switching node or connector joins to the rest.
     UnionFind mapGroups(t.maps.size());

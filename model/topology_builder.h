@@ -15,14 +15,14 @@ namespace waymark {
 
 /// Builds the global topology of a project and keeps what it computed: per map the inflated obstacle
 /// mask (recomputed only when the map's grid or the traversal rules change) and every grid path
-/// (recomputed only when one of its two end nodes moved). A build after an edit therefore runs grid
-/// searches only for the paths the edit can have changed: moving a POI on a map with n nodes costs one
-/// search (to its n - 1 partners), renaming it none, adding a map only the searches on that map.
+/// (recomputed only when one of its two end nodes moved). A build after an edit therefore searches only
+/// the paths the edit can have changed: moving a POI on a map with n nodes searches its n - 1 paths,
+/// renaming it none, adding a map only the paths on that map.
 class TopologyBuilder {
 public:
     struct Stats {
         int masksComputed = 0;
-        int searches = 0;      ///< grid searches run (one search may find the paths to several nodes)
+        int searches = 0;      ///< grid searches run (one Dijkstra may find the paths to many nodes)
         int pathsComputed = 0; ///< node pairs whose path was searched
         int pathsReused = 0;   ///< node pairs whose cached path was still valid
         std::size_t cellsExpanded = 0;

@@ -10,8 +10,10 @@ TraversabilityMask::TraversabilityMask(const OccupancyGrid& grid, const Traversa
     , m_height(grid.height())
     , m_cells(paddedSize(), Blocked) {
     const int w = m_width, h = m_height;
-    if (w == 0 || h == 0)
+    if (w == 0 || h == 0) {
+        buildBits();
         return;
+    }
     const auto isObstacle = [&](std::int8_t v) { return v >= rules.occupiedThreshold; };
 
     const double radiusCells = std::max(0.0, rules.robotRadiusM) / grid.resolution();
@@ -56,6 +58,25 @@ TraversabilityMask::TraversabilityMask(const OccupancyGrid& grid, const Traversa
             out[col] = inflated ? Inflated : Free;
         }
     }
+    buildBits();
+}
+
+void TraversabilityMask::buildBits() {
+    const int paddedRows = m_height + 2, paddedColumns = stride();
+    m_rowWords = (paddedColumns + 63) / 64;
+    m_columnWords = (paddedRows + 63) / 64;
+    m_rowBits.assign(std::size_t(m_rowWords) * std::size_t(paddedRows), 0);
+    m_columnBits.assign(std::size_t(m_columnWords) * std::size_t(paddedColumns), 0);
+    for (int r = 0; r < paddedRows; ++r) {
+        const std::uint8_t* cells = m_cells.data() + std::size_t(r) * std::size_t(paddedColumns);
+        std::uint64_t* row = m_rowBits.data() + std::size_t(r) * std::size_t(m_rowWords);
+        for (int c = 0; c < paddedColumns; ++c)
+            if (cells[c] == Free) {
+                row[c / 64] |= std::uint64_t(1) << (c % 64);
+                m_columnBits[std::size_t(c) * std::size_t(m_columnWords) + std::size_t(r / 64)] |=
+                    std::uint64_t(1) << (r % 64);
+            }
+    }
 }
 
 TraversabilityMask TraversabilityMask::fromCells(int width, int height, const std::vector<Cell>& cells) {
@@ -67,6 +88,7 @@ TraversabilityMask TraversabilityMask::fromCells(int width, int height, const st
         for (int col = 0; col < mask.m_width; ++col)
             mask.m_cells[mask.index(col, row)] =
                 cells[std::size_t(row) * std::size_t(width) + std::size_t(col)];
+    mask.buildBits();
     return mask;
 }
 

@@ -51,10 +51,27 @@ public:
     const std::uint8_t* cells() const { return m_cells.data(); }
     std::size_t count(Cell value) const;
 
+    /// The Free cells of a padded row as bits (bit c % 64 of word c / 64 is padded column c), and of a
+    /// padded column likewise: for scans that test 64 cells at a time.
+    int rowWords() const { return m_rowWords; }
+    int columnWords() const { return m_columnWords; }
+    const std::uint64_t* rowBits(int paddedRow) const {
+        return m_rowBits.data() + std::size_t(paddedRow) * std::size_t(m_rowWords);
+    }
+    const std::uint64_t* columnBits(int paddedColumn) const {
+        return m_columnBits.data() + std::size_t(paddedColumn) * std::size_t(m_columnWords);
+    }
+
 private:
+    void buildBits();
+
     int m_width = 0;
     int m_height = 0;
     std::vector<std::uint8_t> m_cells; // padded
+    int m_rowWords = 0;
+    int m_columnWords = 0;
+    std::vector<std::uint64_t> m_rowBits;
+    std::vector<std::uint64_t> m_columnBits;
 };
 
 } // namespace waymark

@@ -32,7 +32,7 @@ waymark_test(waymark_io_tests
 
 waymark_test(waymark_topology_tests
     SOURCES topology/grid_planner_test.cpp topology/edge_cost_schedule_test.cpp topology/router_test.cpp
-            topology/topology_builder_test.cpp topology/demo_topology_test.cpp
+            topology/topology_builder_test.cpp topology/map_alignment_test.cpp topology/demo_topology_test.cpp
     LIBS waymark_demo waymark_io)
 
 waymark_test(waymark_cli_tests

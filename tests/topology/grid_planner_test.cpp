@@ -168,6 +168,34 @@ TEST(GridPlanner, AStarMatchesAnIndependentDijkstraOnRandomGrids) {
     EXPECT_GT(unreachable, 20);
 }
 
+TEST(GridPlanner, JumpPointSearchIsOptimalOnClutteredGrids) {
+    // Scattered single cells, the hardest case for jump point pruning (forced neighbours everywhere).
+    std::mt19937 rng(404);
+    GridPlanner planner;
+    int compared = 0;
+    for (const int density : {2, 10, 25, 35}) {
+        for (int g = 0; g < 8; ++g) {
+            const int w = 30 + int(rng() % 50), h = 30 + int(rng() % 50);
+            std::vector<Cell> cells(std::size_t(w) * std::size_t(h));
+            for (Cell& c : cells)
+                c = int(rng() % 100) < density ? Cell::Blocked : Cell::Free;
+            const auto mask = TraversabilityMask::fromCells(w, h, cells);
+            for (int q = 0; q < 40; ++q) {
+                const CellIndex a = randomFreeCell(rng, mask), b = randomFreeCell(rng, mask);
+                const auto expected = referenceDistance(mask, a, b);
+                const auto found = planner.findPath(mask, a, b);
+                ASSERT_EQ(found.has_value(), expected.has_value()) << density;
+                if (found) {
+                    ASSERT_EQ(found->cost, *expected) << "density " << density;
+                    EXPECT_EQ(checkedCost(mask, *found), found->cost);
+                    ++compared;
+                }
+            }
+        }
+    }
+    EXPECT_GT(compared, 800);
+}
+
 TEST(GridPlanner, OneToManyDijkstraAgreesWithSingleSearches) {
     std::mt19937 rng(99);
     GridPlanner planner;

@@ -131,9 +131,11 @@ Synthetic randomTopology(std::mt19937& rng) {
                 c.kind = TopologyEdge::Kind::Connector;
                 c.a = elevatorNodes[e][i];
                 c.b = elevatorNodes[e][j];
-                c.connectorId = QStringLiteral("lift-%1").arg(e);
-                c.travelTimeS = 20.0 + 15.0 * double(j - i) + unit(rng) * 10;
-                c.scheduleId = e == 0 ? QStringLiteral("lunch") : QString();
+                c.connector = int(t.connectors.size());
+                t.connectors.push_back({QStringLiteral("lift-%1-%2-%3").arg(e).arg(i).arg(j),
+                                        {},
+                                        e == 0 ? QStringLiteral("lunch") : QString(),
+                                        20.0 + 15.0 * double(j - i) + unit(rng) * 10});
                 t.edges.push_back(c);
             }
     t.reindex();
@@ -175,8 +177,8 @@ std::optional<double> referenceArrival(const Synthetic& s, int start, int goal, 
                 nominal = e.lengthM / speed;
                 profile = profileOf(t.maps[std::size_t(e.map)].scheduleId);
             } else if (e.kind == TopologyEdge::Kind::Connector) {
-                nominal = e.travelTimeS;
-                profile = profileOf(e.scheduleId);
+                nominal = t.connectors[std::size_t(e.connector)].travelTimeS;
+                profile = profileOf(t.connectors[std::size_t(e.connector)].scheduleId);
             }
             const double arrive = time + (profile ? profile->travelTime(nominal, departure + time) : nominal);
             if (arrive < best[std::size_t(v)]) {

@@ -162,15 +162,12 @@ bool sameTopology(const Topology& x, const Topology& y) {
 
 } // namespace
 
-TEST(TopologyBuilder, LocalEdgesAreTheGridPathLengthsBetweenEveryPairOfNodes) {
-    std::mt19937 rng(11);
-    const Project project = randomProject(rng, 3, 7);
-    TopologyBuilder builder;
-    const Topology t = builder.build(project);
-    EXPECT_EQ(t.nodes.size(), 3u * (7 + 1) + 4);
+// Every pair of nodes of each map: an edge exactly as long as an independent Dijkstra says (plus the
+// ends' offsets from their cell centres), or no edge where there is no path. Returns {edges, missing}.
+std::pair<int, int> checkLocalEdges(const Project& project, const Topology& t, const TraversalRules& rules) {
     int edges = 0, missing = 0;
     for (const LocalMap& map : project.maps) {
-        const TraversabilityMask mask(*map.grid, builder.rules());
+        const TraversabilityMask mask(*map.grid, rules);
         const TopologyMap& tm = t.maps[std::size_t(t.findMap(map.id))];
         for (std::size_t i = 0; i < tm.nodes.size(); ++i)
             for (std::size_t j = i + 1; j < tm.nodes.size(); ++j) {
@@ -185,10 +182,12 @@ TEST(TopologyBuilder, LocalEdgesAreTheGridPathLengthsBetweenEveryPairOfNodes) {
                         (t.edges[std::size_t(e)].a == tm.nodes[j] ||
                          t.edges[std::size_t(e)].b == tm.nodes[j]))
                         edge = &t.edges[std::size_t(e)];
-                ASSERT_TRUE(bothFree); // the project puts every node where the robot fits
+                EXPECT_TRUE(bothFree); // the project puts every node where the robot fits
                 const auto expected = referenceCost(mask, *ca, *cb);
-                ASSERT_EQ(edge != nullptr, expected.has_value())
+                EXPECT_EQ(edge != nullptr, expected.has_value())
                     << a.id.toStdString() << " " << b.id.toStdString();
+                if (!bothFree || (edge != nullptr) != expected.has_value())
+                    continue;
                 if (!edge) {
                     ++missing;
                     continue;
@@ -203,11 +202,23 @@ TEST(TopologyBuilder, LocalEdgesAreTheGridPathLengthsBetweenEveryPairOfNodes) {
         if (e.kind != TopologyEdge::Kind::Local)
             continue;
         // The path runs from node a to node b, and its polyline is as long as the edge says.
-        ASSERT_TRUE(e.path);
+        EXPECT_TRUE(e.path);
+        if (!e.path)
+            continue;
         EXPECT_EQ(e.path->front(), t.nodes[std::size_t(e.a)].position);
         EXPECT_EQ(e.path->back(), t.nodes[std::size_t(e.b)].position);
         EXPECT_NEAR(polylineLength(*e.path), e.lengthM, 1e-5 * e.lengthM + 1e-9);
     }
+    return {edges, missing};
+}
+
+TEST(TopologyBuilder, LocalEdgesAreTheGridPathLengthsBetweenEveryPairOfNodes) {
+    std::mt19937 rng(11);
+    const Project project = randomProject(rng, 3, 7);
+    TopologyBuilder builder;
+    const Topology t = builder.build(project);
+    EXPECT_EQ(t.nodes.size(), 3u * (7 + 1) + 4);
+    const auto [edges, missing] = checkLocalEdges(project, t, builder.rules());
     EXPECT_GT(edges, 30);
     EXPECT_GT(missing, 5); // the locked rooms
     // Every unreachable group is reported, naming the map.
@@ -217,6 +228,19 @@ TEST(TopologyBuilder, LocalEdgesAreTheGridPathLengthsBetweenEveryPairOfNodes) {
                     p.message.contains(QStringLiteral("obstacle")))
             << p.message.toStdString();
     EXPECT_EQ(t.countEdges(TopologyEdge::Kind::Link), 2u);
+}
+
+TEST(TopologyBuilder, ManyNodesOnOneMapAreJoinedByOneDijkstraEach) {
+    // 70 POIs: beyond the jump point search limit, the first sources use one-to-many Dijkstra.
+    std::mt19937 rng(12);
+    const Project project = randomProject(rng, 1, 70);
+    TopologyBuilder builder;
+    const Topology t = builder.build(project);
+    EXPECT_EQ(builder.lastStats().pathsComputed, 71 * 70 / 2);
+    EXPECT_LT(builder.lastStats().searches, 71 * 70 / 2);
+    const auto [edges, missing] = checkLocalEdges(project, t, builder.rules());
+    EXPECT_EQ(edges + missing, 71 * 70 / 2);
+    EXPECT_GE(missing, 70); // the locked room
 }
 
 TEST(TopologyBuilder, NodesNextToAWallSnapToTheNearestCellWhereTheRobotFits) {
@@ -291,16 +315,17 @@ TEST(TopologyBuilder, AnEditRecomputesOnlyThePathsItCanChange) {
     LiveTopology live(&doc);
     live.topology();
     EXPECT_EQ(live.lastStats().masksComputed, 3);
-    EXPECT_GT(live.lastStats().searches, 3 * 6);
+    EXPECT_EQ(live.lastStats().pathsComputed, 9 * 10 / 2 + 10 * 11 / 2 + 9 * 10 / 2);
 
-    // Moving one POI: one search, from it to its partners on its map; every other path is reused.
+    // Moving one POI: only its paths to its partners on its map are searched; every other one is reused.
     const Poi moved = doc.project().pois[3];
     const Point2D to = randomFreePoint(rng, *doc.project().maps[0].grid);
     ASSERT_TRUE(doc.setProperty(ObjectKind::Poi, moved.id, Property::Pose,
                                 QVariant::fromValue(Pose2D{to.x, to.y, 0})));
     live.topology();
-    EXPECT_EQ(live.lastStats().searches, 1);
     EXPECT_EQ(live.lastStats().pathsComputed, 9); // 8 other POIs and 1 switching node share map m0
+    EXPECT_LE(live.lastStats().searches, 9);
+    EXPECT_GE(live.lastStats().searches, 1);
     EXPECT_EQ(live.lastStats().masksComputed, 0);
 
     // Renaming or turning it: nothing to search.
@@ -333,7 +358,7 @@ TEST(TopologyBuilder, AnEditRecomputesOnlyThePathsItCanChange) {
     live.topology();
     EXPECT_EQ(live.lastStats().masksComputed, 1);
     EXPECT_EQ(live.lastStats().pathsComputed, 6); // 4 nodes: 6 pairs
-    EXPECT_LE(live.lastStats().searches, 3);
+    EXPECT_LE(live.lastStats().searches, 6);
 }
 
 TEST(LiveTopology, IncrementalRegenerationEqualsAFullRebuild) {
