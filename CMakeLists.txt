@@ -36,6 +36,7 @@ endfunction()
 
 add_subdirectory(model)
 add_subdirectory(io)
+add_subdirectory(widgets/map_editor)
 add_subdirectory(app)
 add_subdirectory(resources)
 

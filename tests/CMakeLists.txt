@@ -20,6 +20,21 @@ target_compile_definitions(waymark_test_support PUBLIC WAYMARK_TEST_DATA_DIR="${
                                                        WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 waymark_defaults(waymark_test_support)
 
+# waymark_widget_test(<name> SOURCES ... LIBS ...): like waymark_test, with a QApplication main.
+add_library(waymark_widget_test_support STATIC support/widget_test_main.cpp support/test_files.cpp)
+target_include_directories(waymark_widget_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(waymark_widget_test_support PUBLIC Qt6::Widgets Qt6::Test GTest::gtest)
+target_compile_definitions(waymark_widget_test_support PUBLIC WAYMARK_TEST_DATA_DIR="${WAYMARK_TEST_DATA_DIR}"
+                                                              WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+waymark_defaults(waymark_widget_test_support)
+function(waymark_widget_test name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} waymark_widget_test_support GTest::gtest GTest::gmock)
+    waymark_defaults(${name})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
 waymark_test(waymark_model_tests
     SOURCES model/geometry_test.cpp model/occupancy_grid_test.cpp model/document_test.cpp
             model/object_property_test.cpp model/project_validator_test.cpp
@@ -34,6 +49,10 @@ waymark_test(waymark_topology_tests
     SOURCES topology/grid_planner_test.cpp topology/edge_cost_schedule_test.cpp topology/router_test.cpp
             topology/topology_builder_test.cpp topology/map_alignment_test.cpp topology/demo_topology_test.cpp
     LIBS waymark_demo waymark_io)
+
+waymark_widget_test(waymark_route_panel_tests
+    SOURCES widgets/route_panel_test.cpp
+    LIBS waymark_route_panel waymark_io)
 
 waymark_test(waymark_cli_tests
     SOURCES cli/cli_test.cpp cli/demo_hospital_test.cpp cli/topology_cli_test.cpp
