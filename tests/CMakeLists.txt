@@ -32,7 +32,9 @@ function(waymark_widget_test name)
     add_executable(${name} ${ARG_SOURCES})
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} waymark_widget_test_support GTest::gtest GTest::gmock)
     waymark_defaults(${name})
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+    # Under -DWAYMARK_SANITIZE=ON: the display's D-Bus connection leaks inside libdbus, not in our code.
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT
+                         "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan.supp")
 endfunction()
 
 waymark_test(waymark_model_tests
