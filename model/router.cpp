@@ -269,17 +269,16 @@ QString Router::explainNoRoute(int start, int goal) const {
     const TopologyNode& g = t.nodes[std::size_t(goal)];
     const QString head = QStringLiteral("no route from %1 to %2: ").arg(describeNode(s), describeNode(g));
     const auto mapLabel = [&](int m) { return QStringLiteral("“%1”").arg(t.maps[std::size_t(m)].id); };
-    const auto problemOf = [&](const TopologyNode& n) {
-        for (const Problem& p : t.problems)
-            if (p.id == n.id)
-                return QStringLiteral(" (%1 %2)").arg(describeNode(n), p.message);
-        return QString();
-    };
     for (const int end : {start, goal}) {
         const TopologyNode& n = t.nodes[std::size_t(end)];
-        if (m_firstArc[std::size_t(end)] == m_firstArc[std::size_t(end) + 1])
-            return head + QStringLiteral("%1 has no grid path to any other node of map %2%3")
-                              .arg(describeNode(n), mapLabel(n.map), problemOf(n));
+        if (m_firstArc[std::size_t(end)] != m_firstArc[std::size_t(end) + 1])
+            continue;
+        // Cut off on its own map: the topology's problem about it says why (boxed in, on an obstacle).
+        for (const Problem& p : t.problems)
+            if (p.id == n.id)
+                return head + describeNode(n) + QLatin1Char(' ') + p.message;
+        return head + QStringLiteral("%1 has no grid path to any other node of map %2")
+                          .arg(describeNode(n), mapLabel(n.map));
     }
 
     const std::vector<char> fromStart = reachableFrom(start), fromGoal = reachableFrom(goal);

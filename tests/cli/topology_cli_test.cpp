@@ -285,7 +285,7 @@ TEST(TopologyCommand, JsonAndDot) {
         runCli(routeArgs(demo(), "Intensive Care Station", "Medical Secretariat", {"--robot-radius", "0.7"}));
     EXPECT_EQ(noFit.exitCode, 1);
     EXPECT_TRUE(noFit.err.contains(
-        QStringLiteral("POI “Medical Secretariat” has no grid path to any other node of map “offices”")))
+        QStringLiteral("POI “Medical Secretariat” has no grid path on map “Offices” to switching node")))
         << noFit.err.toStdString();
     EXPECT_EQ(runCli({QStringLiteral("topology"), demo(), QStringLiteral("--format"), QStringLiteral("svg"),
                       QStringLiteral("--out"), json})
