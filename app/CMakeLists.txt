@@ -13,6 +13,10 @@ add_library(waymark_cli STATIC
     cli/private_x_server.cpp
     cli/render_stack_command.cpp
     cli/validate_command.cpp
+    cli/align_command.cpp
+    cli/route_command.cpp
+    cli/topology_command.cpp
+    cli/topology_options.cpp
 )
 target_link_libraries(waymark_cli PUBLIC waymark_floor_scene waymark_io waymark_model Qt6::Core Qt6::Gui)
 waymark_defaults(waymark_cli)

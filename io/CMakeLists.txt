@@ -31,6 +31,10 @@ add_library(waymark_io STATIC
     live/vda5050_order.cpp
     live/vda5050_schemas.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/vda5050_schema_texts.cpp
+    route_image.cpp
+    route_json.cpp
+    schedule_json.cpp
+    topology_export.cpp
 )
 # Codes: libdmtx and libqrencode encode, zxing-cpp (and libdmtx) decode, OpenCV's aruco draws and finds
 # ceiling markers (only core, imgproc and aruco: highgui would load Qt5). Qt6::Svg for SVG output and

@@ -8,7 +8,11 @@ add_library(waymark_model STATIC
     doorplate_template.cpp
     floor_import.cpp
     floor_segmentation.cpp
+    edge_cost_schedule.cpp
     geometry.cpp
+    grid_planner.cpp
+    live_topology.cpp
+    map_alignment.cpp
     object_property.cpp
     occupancy_grid.cpp
     poi.cpp
@@ -20,6 +24,10 @@ add_library(waymark_model STATIC
     vcard.cpp
     commands/doorplate_template_commands.cpp
     vertical_localization.cpp
+    router.cpp
+    topology.cpp
+    topology_builder.cpp
+    traversability_mask.cpp
     commands/object_commands.cpp
     commands/set_placement_command.cpp
     commands/set_pressure_reference_command.cpp

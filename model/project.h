@@ -2,6 +2,7 @@
 
 #include "connector.h"
 #include "doorplate_template.h"
+#include "edge_cost_schedule.h"
 #include "floor.h"
 #include "local_map.h"
 #include "poi.h"
@@ -42,6 +43,7 @@ public:
     std::vector<DoorplateTemplate> doorplateTemplates; ///< by id; empty: the built-in defaults apply
     /// The stationary barometer the floors' mean pressures refer to, when one was used.
     std::optional<PressureReference> pressureReference;
+    std::vector<EdgeCostSchedule> schedules; ///< referred to by maps and connectors
 
     template <class T> std::vector<T>& objects();
     template <class T> const std::vector<T>& objects() const {
@@ -69,6 +71,7 @@ public:
     QString uniqueId(const QString& prefix) const;
 
     const Poi* poiByName(const QString& name) const;
+    const EdgeCostSchedule* schedule(const QString& id) const;
     std::vector<const Poi*> poisOnMap(const QString& mapId) const;
     std::vector<const SwitchingNode*> switchingNodesOnMap(const QString& mapId) const;
     std::vector<const LocalMap*> mapsOnFloor(const QString& floorId) const;

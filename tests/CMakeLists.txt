@@ -18,7 +18,9 @@ function(waymark_test name)
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} waymark_test_support GTest::gtest GTest::gmock)
     waymark_defaults(${name})
     # Discovered when ctest runs (under Xvfb), not at build time: widget tests need a display to list.
-    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+    # Under -DWAYMARK_SANITIZE=ON the display's D-Bus connection leaks inside libdbus, not in our code.
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT
+                         "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan.supp")
 endfunction()
 
 # Test mains: a QGuiApplication on the offscreen platform (fonts and painting, no display), or a
@@ -35,6 +37,7 @@ target_compile_definitions(waymark_test_support PUBLIC WAYMARK_TEST_DATA_DIR="${
                                                        WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 waymark_defaults(waymark_test_support)
 
+
 waymark_test(waymark_model_tests
     SOURCES model/geometry_test.cpp model/occupancy_grid_test.cpp model/document_test.cpp
             model/object_property_test.cpp model/project_validator_test.cpp
@@ -50,8 +53,17 @@ waymark_test(waymark_live_tests
     SOURCES live/vda5050_codec_test.cpp live/fleet_model_test.cpp live/link_server_test.cpp live/mqtt_test.cpp
     LIBS waymark_io Qt6::WebSockets)
 
+waymark_test(waymark_topology_tests
+    SOURCES topology/grid_planner_test.cpp topology/edge_cost_schedule_test.cpp topology/router_test.cpp
+            topology/topology_builder_test.cpp topology/map_alignment_test.cpp topology/demo_topology_test.cpp
+    LIBS waymark_demo waymark_io)
+
+waymark_test(waymark_route_panel_tests WIDGETS
+    SOURCES widgets/route_panel_test.cpp
+    LIBS waymark_map_editor waymark_io)
+
 waymark_test(waymark_cli_tests
-    SOURCES cli/cli_test.cpp cli/demo_hospital_test.cpp
+    SOURCES cli/cli_test.cpp cli/demo_hospital_test.cpp cli/topology_cli_test.cpp
     LIBS waymark_demo waymark_io)
 add_dependencies(waymark_cli_tests waymark)
 target_compile_definitions(waymark_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:waymark>")

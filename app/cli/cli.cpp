@@ -20,6 +20,10 @@ const std::vector<Command>& commands() {
         {"tag", "Write one verified Data Matrix or QR code at exact size (PNG, SVG, PDF)", runTag},
         {"floors", "Floors, their order and elevations from a barometric pressure log", runFloors},
         {"render-stack", "Render the floor stack of a project to a PNG (VTK, offscreen)", runRenderStack},
+        {"route", "Plan the fastest route between two POIs at a departure time", runRoute},
+        {"topology", "Write the global topology as JSON, GraphViz DOT or Nav2 route-graph GeoJSON",
+         runTopology},
+        {"align", "Place each floor's maps in one frame from their shared tags", runAlign},
     };
     return table;
 }

@@ -14,5 +14,8 @@ int runMarkers(const QStringList& args);
 int runTag(const QStringList& args);
 int runFloors(const QStringList& args);
 int runRenderStack(const QStringList& args);
+int runRoute(const QStringList& args);
+int runTopology(const QStringList& args);
+int runAlign(const QStringList& args);
 
 } // namespace waymark::cli

@@ -100,18 +100,18 @@ TEST(DoorplatesCli, DemoProjectEveryPlateVerifiedAndReadableFromThePdf) {
         runWaymark({QStringLiteral("doorplates"), test::demoProjectPath(), QStringLiteral("--out"), pdf});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     EXPECT_TRUE(r.err.isEmpty()) << r.err.toStdString();
-    EXPECT_EQ(r.out.count(QStringLiteral("verified  ")), 13) << r.out.toStdString();
+    EXPECT_EQ(r.out.count(QStringLiteral("verified  ")), 14) << r.out.toStdString();
     EXPECT_TRUE(
         r.out.contains(QStringLiteral("Intensive Care Station: Data Matrix 72×72, 40 mm, module 0.56 mm")));
     EXPECT_TRUE(r.out.contains(
-        QStringLiteral("wrote %1: 13 plate(s) on 4 A4 page(s), 4 to a page (landscape)").arg(pdf)));
+        QStringLiteral("wrote %1: 14 plate(s) on 4 A4 page(s), 4 to a page (landscape)").arg(pdf)));
     EXPECT_EQ(pdfInfo(pdf, "Pages"), QStringLiteral("4"));
     EXPECT_TRUE(pdfInfo(pdf, "Page size").startsWith(QStringLiteral("842 x 595 pts (A4)")))
         << pdfInfo(pdf, "Page size").toStdString();
 
     const Project project = test::demoProject();
     std::set<QString> pois;
-    for (const QByteArray& bytes : readPlates(pdf, Paper::A4, 13, dir)) {
+    for (const QByteArray& bytes : readPlates(pdf, Paper::A4, 14, dir)) {
         const auto payload = parseDoorplatePayload(QString::fromUtf8(bytes));
         ASSERT_TRUE(payload.ok()) << bytes.toStdString();
         EXPECT_EQ(payload.value().widthMm, 40.0);
@@ -121,7 +121,7 @@ TEST(DoorplatesCli, DemoProjectEveryPlateVerifiedAndReadableFromThePdf) {
         EXPECT_EQ(payload.value().mapId, poi->mapId);
         pois.insert(poi->id);
     }
-    EXPECT_EQ(pois.size(), 13u);
+    EXPECT_EQ(pois.size(), 14u);
 }
 
 TEST(DoorplatesCli, SelectionSymbologyAndPaper) {
@@ -143,7 +143,7 @@ TEST(DoorplatesCli, SelectionSymbologyAndPaper) {
                     QStringLiteral("--floor"), QStringLiteral("ground"), QStringLiteral("--symbology"),
                     QStringLiteral("qr"), QStringLiteral("--paper"), QStringLiteral("letter")});
     ASSERT_EQ(ground.exitCode, 0) << ground.err.toStdString();
-    EXPECT_EQ(ground.out.count(QStringLiteral(": QR ")), 6) << ground.out.toStdString();
+    EXPECT_EQ(ground.out.count(QStringLiteral(": QR ")), 7) << ground.out.toStdString();
     EXPECT_EQ(pdfInfo(pdf, "Pages"), QStringLiteral("2"));
     EXPECT_TRUE(pdfInfo(pdf, "Page size").contains(QStringLiteral("(letter)")))
         << pdfInfo(pdf, "Page size").toStdString();
@@ -180,7 +180,7 @@ TEST(DoorplatesCli, PayloadTooLargeNamesThePoiAndTheLimit) {
         << r.err.toStdString();
     EXPECT_TRUE(
         r.err.contains(QStringLiteral("Data Matrix, 144×144 (1558 data codewords, at most 1556 bytes)")));
-    EXPECT_TRUE(r.err.contains(QStringLiteral("1 of 13 plate(s) failed; nothing written")));
+    EXPECT_TRUE(r.err.contains(QStringLiteral("1 of 14 plate(s) failed; nothing written")));
     EXPECT_FALSE(QFile::exists(pdf));
 }
 
@@ -244,9 +244,9 @@ TEST(DoorplatesCli, CeilingMarkers) {
     const CliRun r =
         runWaymark({QStringLiteral("markers"), test::demoProjectPath(), QStringLiteral("--out"), pdf});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
-    EXPECT_EQ(r.out.count(QStringLiteral("verified  ")), 6);
+    EXPECT_EQ(r.out.count(QStringLiteral("verified  ")), 8);
     EXPECT_TRUE(r.out.contains(QStringLiteral("OpenCV finds marker 12 at 300 dpi")));
-    EXPECT_EQ(pdfInfo(pdf, "Pages"), QStringLiteral("6"));
+    EXPECT_EQ(pdfInfo(pdf, "Pages"), QStringLiteral("8"));
     const CliRun one =
         runWaymark({QStringLiteral("markers"), test::demoProjectPath(), QStringLiteral("--out"), pdf,
                     QStringLiteral("--tag"), QStringLiteral("12"), QStringLiteral("--dictionary"),

@@ -44,7 +44,7 @@ TEST(DoorplateLayout, DemoPlatesFitWithTheirTextClearOfTheCode) {
         layoutDoorplates(project, test::demoProjectPath(), defaultDoorplateTemplate(), allPois(project));
     EXPECT_TRUE(batch.errors.isEmpty());
     EXPECT_TRUE(batch.warnings.isEmpty()) << batch.warnings.join(QLatin1Char('\n')).toStdString();
-    ASSERT_EQ(batch.plates.size(), 13u);
+    ASSERT_EQ(batch.plates.size(), 14u);
     for (const Doorplate& plate : batch.plates) {
         ASSERT_TRUE(plate.printable()) << plate.label.toStdString();
         EXPECT_TRUE(plate.warnings.isEmpty()) << plate.warnings.join(QLatin1Char('\n')).toStdString();
@@ -77,7 +77,7 @@ TEST(DoorplateLayout, PayloadTooLargeNamesThePoiAndTheLimit) {
     Project project = test::demoProject();
     project.pois[2].description = QString(2000, QLatin1Char('x'));
     const DoorplateBatch batch = layoutDoorplates(project, {}, defaultDoorplateTemplate(), allPois(project));
-    ASSERT_EQ(batch.plates.size(), 13u);
+    ASSERT_EQ(batch.plates.size(), 14u);
     const Doorplate& plate = batch.plates[2];
     EXPECT_FALSE(plate.printable());
     EXPECT_EQ(plate.label, project.pois[2].name);
@@ -196,7 +196,7 @@ TEST(DoorplateLayout, QrTemplatesAndCeilingMarkers) {
     for (const SwitchingNode& s : project.switchingNodes)
         nodes << s.id;
     const DoorplateBatch markers = layoutCeilingMarkers(project, {}, defaultCeilingMarkerTemplate(), nodes);
-    ASSERT_EQ(markers.plates.size(), 6u);
+    ASSERT_EQ(markers.plates.size(), 8u);
     for (const Doorplate& m : markers.plates) {
         ASSERT_TRUE(m.printable()) << m.errors.join(QLatin1Char('\n')).toStdString();
         EXPECT_EQ(m.symbol.description, QStringLiteral("ArUco 4x4_50 #%1").arg(m.markerId));
@@ -216,8 +216,8 @@ TEST(DoorplateLayout, QrTemplatesAndCeilingMarkers) {
 
 TEST(DoorplateLayout, SelectsPoisByNameAndFloor) {
     const Project project = test::demoProject();
-    EXPECT_EQ(selectPois(project, {}, {}).value().size(), 13);
-    EXPECT_EQ(selectPois(project, {}, QStringLiteral("ground")).value().size(), 6);
+    EXPECT_EQ(selectPois(project, {}, {}).value().size(), 14);
+    EXPECT_EQ(selectPois(project, {}, QStringLiteral("ground")).value().size(), 7);
     EXPECT_EQ(selectPois(project, {}, QStringLiteral("1st floor")).value().size(), 7);
     EXPECT_EQ(selectPois(project, {QStringLiteral("Kitchen"), QStringLiteral("AMA Entrance")}, {}).value(),
               (QStringList{QStringLiteral("poi-12"), QStringLiteral("poi-2")}));
@@ -225,7 +225,7 @@ TEST(DoorplateLayout, SelectsPoisByNameAndFloor) {
     ASSERT_FALSE(unknown.ok());
     EXPECT_EQ(unknown.error().message, QStringLiteral("no POI named “Roof”"));
     EXPECT_FALSE(selectPois(project, {}, QStringLiteral("attic")).ok());
-    EXPECT_EQ(selectSwitchingNodes(project, {}, QStringLiteral("ground")).value().size(), 2);
+    EXPECT_EQ(selectSwitchingNodes(project, {}, QStringLiteral("ground")).value().size(), 4);
     EXPECT_EQ(selectSwitchingNodes(project, {QStringLiteral("12")}, {}).value(),
               QStringList{QStringLiteral("sn-12")});
     EXPECT_FALSE(selectSwitchingNodes(project, {QStringLiteral("99")}, {}).ok());

@@ -87,7 +87,7 @@ TEST(FloorStackView, RendersTheDemoHospitalNotBlack) {
 TEST(FloorStackView, FollowsTheDocumentWithoutRebuilding) {
     Shown s;
     const auto stats = s.view.scene().stats();
-    EXPECT_EQ(stats.texturesBuilt, 7);
+    EXPECT_EQ(stats.texturesBuilt, 8);
     vtkActor* icu = s.view.scene().mapActor(QStringLiteral("icu"));
     ASSERT_TRUE(icu);
 

@@ -42,7 +42,7 @@ TEST(StackLayout, TheDemoHospitalSideBySideWithAVerticalElevator) {
     ASSERT_EQ(layout.floors().size(), 2u);
     EXPECT_EQ(layout.floors()[0].floorId, QStringLiteral("ground"));
     EXPECT_DOUBLE_EQ(layout.floors()[1].z, 4.2 * 3.0);
-    EXPECT_EQ(layout.maps().size(), 7u);
+    EXPECT_EQ(layout.maps().size(), 8u);
     // Maps of one floor do not overlap when laid out side by side.
     for (const Floor& f : p.floors) {
         const auto maps = p.mapsOnFloor(f.id);
@@ -91,7 +91,7 @@ TEST(StackLayout, LeavesOutMapsWithoutFloorOrGridAndScalesAutomatically) {
     p.find<LocalMap>(QStringLiteral("icu"))->floorId.clear();
     p.find<LocalMap>(QStringLiteral("ama"))->grid.reset();
     const StackLayout layout = StackLayout::compute(p);
-    EXPECT_EQ(layout.maps().size(), 5u);
+    EXPECT_EQ(layout.maps().size(), 6u);
     EXPECT_FALSE(layout.toWorld(QStringLiteral("icu"), {0, 0}));
     const double auto_ = StackLayout::autoExaggeration(p);
     EXPECT_GT(auto_, 1.0);

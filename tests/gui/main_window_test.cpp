@@ -53,7 +53,7 @@ TEST(MainWindow, OpensTheDemoAndShowsAMap) {
     EXPECT_EQ(window->mapScene()->map()->floorId, QStringLiteral("ground")); // the lowest floor first
     EXPECT_TRUE(window->windowTitle().startsWith(QStringLiteral("bispebjerg.waymark")));
     EXPECT_FALSE(window->isWindowModified());
-    EXPECT_EQ(window->annotationsDock()->table()->model()->rowCount(), 13 + 11); // POIs + placements
+    EXPECT_EQ(window->annotationsDock()->table()->model()->rowCount(), 14 + 15); // POIs + placements
     EXPECT_TRUE(prompts.errors.isEmpty());
 }
 

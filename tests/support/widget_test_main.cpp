@@ -1,18 +1,15 @@
-// Test main for widget tests: a real QApplication on the X server (Xvfb in CI), settings and data
-// folders in QStandardPaths' test locations so tests never touch a user's configuration.
+// Test main for widget tests: a real QApplication on the X server ctest runs under (Xvfb in CI, see
+// scripts/test); without a display (listing the tests, say) the offscreen platform, which is enough for
+// widgets that draw with QPainter only. Settings and data folders are QStandardPaths' test locations,
+// so tests never touch a user's configuration.
 #include <QApplication>
 #include <QStandardPaths>
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-
 int main(int argc, char** argv) {
-    if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
-        std::fputs("widget tests need a display: run them under xvfb-run -a (as scripts/test does)\n",
-                   stderr);
-        return 1;
-    }
+    if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
     QStandardPaths::setTestModeEnabled(true);
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("WaymarkTests"));

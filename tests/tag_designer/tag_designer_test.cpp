@@ -61,17 +61,17 @@ TEST(TagDesigner, OpensOnTheDemoWithEveryPlateVerified) {
     designer.resize(1500, 950);
     designer.show();
     ASSERT_TRUE(settle(designer));
-    ASSERT_EQ(designer.batch().plates.size(), 13u);
+    ASSERT_EQ(designer.batch().plates.size(), 14u);
     for (const Doorplate& p : designer.batch().plates)
         EXPECT_EQ(p.verification.status, PlateVerification::Status::Passed)
             << p.verification.message.toStdString();
     QTableWidget* table = designer.plateTable();
-    ASSERT_EQ(table->rowCount(), 13);
+    ASSERT_EQ(table->rowCount(), 14);
     // Floor by floor, map by map, as the picker lists them.
     EXPECT_EQ(table->item(0, 0)->text(), QStringLiteral("Main Entrance"));
     EXPECT_EQ(table->item(0, 1)->text(), QStringLiteral("Data Matrix 64×64"));
     EXPECT_EQ(table->item(0, 2)->text(), QStringLiteral("0.63 mm"));
-    for (int row = 0; row < 13; ++row)
+    for (int row = 0; row < 14; ++row)
         EXPECT_EQ(table->item(row, 4)->text(), QStringLiteral("✓ verified")) << row;
     EXPECT_FALSE(doc->isModified()); // looking changes nothing
     keepScreenshot(designer.grab().toImage(), QStringLiteral("tag_designer.png"));
@@ -166,12 +166,12 @@ TEST(TagDesigner, PicksAFloorAndSwitchesToCeilingMarkers) {
     ASSERT_TRUE(settle(designer));
     designer.picker()->checkFloor(QStringLiteral("ground"));
     designer.verifyNow();
-    EXPECT_EQ(designer.batch().plates.size(), 6u);
+    EXPECT_EQ(designer.batch().plates.size(), 7u);
 
     designer.selectTemplate(QStringLiteral("ceiling-marker"));
     designer.verifyNow();
     EXPECT_EQ(designer.picker()->items(), PlatePicker::Items::SwitchingNodes);
-    ASSERT_EQ(designer.batch().plates.size(), 6u);
+    ASSERT_EQ(designer.batch().plates.size(), 8u);
     for (const Doorplate& p : designer.batch().plates) {
         EXPECT_EQ(p.symbology, Symbology::Aruco);
         EXPECT_EQ(p.verification.status, PlateVerification::Status::Passed)
@@ -190,7 +190,7 @@ TEST(TagDesigner, PrintsToAPrinterAtItsResolution) {
     printer.setOutputFileName(dir.filePath(QStringLiteral("printed.pdf")));
     QSignalSpy status(&designer, &TagDesigner::statusMessage);
     ASSERT_TRUE(designer.printTo(&printer)) << designer.printRefusal().toStdString();
-    EXPECT_TRUE(status.last().at(0).toString().contains(QStringLiteral("13 plate(s) on 4 page(s)")));
+    EXPECT_TRUE(status.last().at(0).toString().contains(QStringLiteral("14 plate(s) on 4 page(s)")));
     // The printed page, rasterised: each code of page 1 is 40 mm wide and reads back.
     const SheetLayout layout = designer.sheet();
     for (int slot = 0; slot < 4; ++slot) {
@@ -211,13 +211,13 @@ TEST(TagDesigner, RefusesFailingCodesUnlessOverridden) {
     auto* width =
         qobject_cast<QDoubleSpinBox*>(designer.templateEditor()->field(QStringLiteral("code width")));
     width->setValue(6.0); // 0.08 mm modules: one dot at 300 dpi
-    EXPECT_EQ(designer.verifyNow(), 13);
+    EXPECT_EQ(designer.verifyNow(), 14);
     EXPECT_EQ(designer.plateTable()->item(0, 4)->text(), QStringLiteral("✗ failed"));
     QTemporaryDir dir;
     const QString pdf = dir.filePath(QStringLiteral("refused.pdf"));
     EXPECT_FALSE(designer.exportPdf(pdf));
     EXPECT_FALSE(QFile::exists(pdf));
-    EXPECT_TRUE(designer.printRefusal().contains(QStringLiteral("13 code(s) failed verification")))
+    EXPECT_TRUE(designer.printRefusal().contains(QStringLiteral("14 code(s) failed verification")))
         << designer.printRefusal().toStdString();
     designer.setOverride(true);
     EXPECT_TRUE(designer.exportPdf(pdf));
