@@ -202,7 +202,13 @@ QJsonArray mapsToJson(const std::vector<LocalMap>& maps, const QString& projectP
 } // namespace
 
 const std::vector<ProjectMigration>& projectMigrations() {
-    static const std::vector<ProjectMigration> migrations;
+    static const std::vector<ProjectMigration> migrations{
+        // 1 -> 2: only additions, all optional; a version 1 document is a valid version 2 one.
+        [](QJsonObject& root) -> Status {
+            root.insert(QStringLiteral("version"), 2);
+            return std::nullopt;
+        },
+    };
     return migrations;
 }
 

@@ -225,3 +225,26 @@ TEST(ProjectFile, MapPathsAreStoredRelative) {
     EXPECT_EQ(resolveMapPath(QStringLiteral("/site/h/p.waymark"), QStringLiteral("maps/a.yaml")),
               QStringLiteral("/site/h/maps/a.yaml"));
 }
+
+TEST(ProjectFile, AVersionOneProjectIsMigratedAndSavedAsTheCurrentVersion) {
+    const QString v1 = test::dataPath(QStringLiteral("projects/version1.waymark"));
+    auto project = readProjectFile(v1);
+    ASSERT_TRUE(project) << project.error().toString().toStdString();
+    EXPECT_EQ(project.value().pois.size(), 1u);
+    EXPECT_EQ(project.value().switchingNodes.front().tagId, 7);
+    EXPECT_TRUE(project.value().schedules.empty());
+    EXPECT_TRUE(project.value().doorplateTemplates.empty());
+    EXPECT_FALSE(project.value().pressureReference);
+    ASSERT_TRUE(loadProjectMaps(project.value(), v1).empty());
+
+    QTemporaryDir dir;
+    const QString saved = dir.filePath(QStringLiteral("p.waymark"));
+    ASSERT_FALSE(writeProjectFile(saved, project.value()));
+    EXPECT_EQ(QJsonDocument::fromJson(test::readFile(saved)).object().value(QStringLiteral("version")).toInt(),
+              kProjectFormatVersion);
+    auto again = readProjectFile(saved);
+    ASSERT_TRUE(again);
+    EXPECT_EQ(again.value().pois, project.value().pois);
+    EXPECT_EQ(again.value().maps.front().sourcePath, project.value().maps.front().sourcePath); // same file
+    EXPECT_EQ(projectMigrations().size(), std::size_t(kProjectFormatVersion - 1));
+}
