@@ -27,14 +27,17 @@ add_library(waymark_gui STATIC
     gui/autosaver.cpp
     gui/gui_main.cpp
     gui/main_window.cpp
+    gui/main_window_project_tools.cpp
     gui/maps_floors_dock.cpp
     gui/pose_editor.cpp
     gui/project_session.cpp
     gui/properties_dock.cpp
     gui/recent_files.cpp
+    gui/topology_views.cpp
     gui/user_prompts.cpp
 )
-target_link_libraries(waymark_gui PUBLIC waymark_map_editor waymark_io waymark_model Qt6::Widgets)
+target_link_libraries(waymark_gui PUBLIC waymark_map_editor waymark_floor_stack waymark_tag_designer waymark_io waymark_model
+                                         Qt6::Widgets)
 waymark_defaults(waymark_gui)
 
 add_executable(waymark main.cpp)

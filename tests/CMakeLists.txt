@@ -28,7 +28,7 @@ endfunction()
 add_library(waymark_test_main_offscreen OBJECT support/gui_test_main.cpp)
 target_link_libraries(waymark_test_main_offscreen PRIVATE Qt6::Gui GTest::gtest)
 add_library(waymark_test_main_widgets OBJECT support/widget_test_main.cpp)
-target_link_libraries(waymark_test_main_widgets PRIVATE Qt6::Widgets GTest::gtest)
+target_link_libraries(waymark_test_main_widgets PRIVATE waymark_floor_stack Qt6::Widgets GTest::gtest)
 
 add_library(waymark_test_support STATIC support/test_files.cpp support/mosquitto_broker.cpp)
 target_include_directories(waymark_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -27,9 +27,11 @@ std::optional<std::pair<QString, int>> hostPort(const QString& text) {
 QJsonObject robotJson(const FleetModel& fleet, const RobotStatus& r) {
     QJsonArray errors;
     for (const RobotError& e : r.errors)
-        errors.append(QJsonObject{{QStringLiteral("errorType"), e.type},
-                                  {QStringLiteral("errorLevel"), e.level == ErrorLevel::Fatal ? QStringLiteral("FATAL") : QStringLiteral("WARNING")},
-                                  {QStringLiteral("errorDescription"), e.description}});
+        errors.append(
+            QJsonObject{{QStringLiteral("errorType"), e.type},
+                        {QStringLiteral("errorLevel"),
+                         e.level == ErrorLevel::Fatal ? QStringLiteral("FATAL") : QStringLiteral("WARNING")},
+                        {QStringLiteral("errorDescription"), e.description}});
     const auto json = [](const std::optional<double>& v) { return v ? QJsonValue(*v) : QJsonValue(); };
     QJsonObject o{{QStringLiteral("manufacturer"), r.key.manufacturer},
                   {QStringLiteral("serialNumber"), r.key.serialNumber},
@@ -41,11 +43,13 @@ QJsonObject robotJson(const FleetModel& fleet, const RobotStatus& r) {
                   {QStringLiteral("batteryCharge"), json(r.batteryCharge)},
                   {QStringLiteral("driving"), r.driving},
                   {QStringLiteral("errors"), errors},
-                  {QStringLiteral("lastSeen"), QDateTime::fromMSecsSinceEpoch(r.lastMessageMs, Qt::UTC).toString(Qt::ISODateWithMs)},
+                  {QStringLiteral("lastSeen"),
+                   QDateTime::fromMSecsSinceEpoch(r.lastMessageMs, Qt::UTC).toString(Qt::ISODateWithMs)},
                   {QStringLiteral("stale"), fleet.liveness(r) != Liveness::Live},
                   {QStringLiteral("messages"), r.messages}};
     if (r.position) {
-        o.insert(QStringLiteral("floor"), fleet.floorOf(r).isEmpty() ? QJsonValue() : QJsonValue(fleet.floorOf(r)));
+        o.insert(QStringLiteral("floor"),
+                 fleet.floorOf(r).isEmpty() ? QJsonValue() : QJsonValue(fleet.floorOf(r)));
         o.insert(QStringLiteral("unknownMap"), fleet.isUnknownMap(r.position->mapId));
     }
     return o;
@@ -55,30 +59,45 @@ QJsonObject robotJson(const FleetModel& fleet, const RobotStatus& r) {
 
 int runMonitor(const QStringList& args) {
     QCommandLineParser parser;
-    const QCommandLineOption mqtt(QStringLiteral("mqtt"), QStringLiteral("Subscribe on this MQTT broker."), QStringLiteral("host:port"));
-    const QCommandLineOption listen(QStringLiteral("listen"), QStringLiteral("Listen for the embedded socket link on this port."),
+    const QCommandLineOption mqtt(QStringLiteral("mqtt"), QStringLiteral("Subscribe on this MQTT broker."),
+                                  QStringLiteral("host:port"));
+    const QCommandLineOption listen(QStringLiteral("listen"),
+                                    QStringLiteral("Listen for the embedded socket link on this port."),
                                     QStringLiteral("port"));
-    const QCommandLineOption address(QStringLiteral("address"), QStringLiteral("Address to listen on (default 127.0.0.1)."),
+    const QCommandLineOption address(QStringLiteral("address"),
+                                     QStringLiteral("Address to listen on (default 127.0.0.1)."),
                                      QStringLiteral("ip"), QStringLiteral("127.0.0.1"));
-    const QCommandLineOption token(QStringLiteral("token"), QStringLiteral("Token robots must present (required off loopback)."),
+    const QCommandLineOption token(QStringLiteral("token"),
+                                   QStringLiteral("Token robots must present (required off loopback)."),
                                    QStringLiteral("token"));
-    const QCommandLineOption duration(QStringLiteral("duration"), QStringLiteral("Seconds to watch."), QStringLiteral("s"));
-    const QCommandLineOption project(QStringLiteral("project"), QStringLiteral("A project: robots' floors and unknown maps."),
+    const QCommandLineOption duration(QStringLiteral("duration"), QStringLiteral("Seconds to watch."),
+                                      QStringLiteral("s"));
+    const QCommandLineOption project(QStringLiteral("project"),
+                                     QStringLiteral("A project: robots' floors and unknown maps."),
                                      QStringLiteral("project"));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
-    const QCommandLineOption interfaceName(QStringLiteral("interface"), QStringLiteral("Topic interface name."), QStringLiteral("name"),
+    const QCommandLineOption interfaceName(QStringLiteral("interface"),
+                                           QStringLiteral("Topic interface name."), QStringLiteral("name"),
                                            QStringLiteral("uagv"));
-    const QCommandLineOption username(QStringLiteral("username"), QStringLiteral("MQTT user name."), QStringLiteral("user"));
-    const QCommandLineOption password(QStringLiteral("password"), QStringLiteral("MQTT password."), QStringLiteral("password"));
-    const QCommandLineOption caFile(QStringLiteral("ca-file"), QStringLiteral("CA certificate: connect with TLS."), QStringLiteral("file"));
-    const QCommandLineOption clientId(QStringLiteral("client-id"), QStringLiteral("MQTT client id."), QStringLiteral("id"));
-    const QCommandLineOption staleAfter(QStringLiteral("stale-after"), QStringLiteral("Seconds of silence before a robot is stale."),
+    const QCommandLineOption username(QStringLiteral("username"), QStringLiteral("MQTT user name."),
+                                      QStringLiteral("user"));
+    const QCommandLineOption password(QStringLiteral("password"), QStringLiteral("MQTT password."),
+                                      QStringLiteral("password"));
+    const QCommandLineOption caFile(QStringLiteral("ca-file"),
+                                    QStringLiteral("CA certificate: connect with TLS."),
+                                    QStringLiteral("file"));
+    const QCommandLineOption clientId(QStringLiteral("client-id"), QStringLiteral("MQTT client id."),
+                                      QStringLiteral("id"));
+    const QCommandLineOption staleAfter(QStringLiteral("stale-after"),
+                                        QStringLiteral("Seconds of silence before a robot is stale."),
                                         QStringLiteral("s"), QStringLiteral("2"));
-    parser.addOptions({mqtt, listen, address, token, duration, project, json, interfaceName, username, password, caFile, clientId, staleAfter});
-    if (auto code = parseArguments(parser, "monitor",
-                                   QStringLiteral("Watches a fleet over VDA 5050 for a while and prints every robot seen with "
-                                                  "its last state, and the counts of messages received, rejected and dropped."),
-                                   args, 0))
+    parser.addOptions({mqtt, listen, address, token, duration, project, json, interfaceName, username,
+                       password, caFile, clientId, staleAfter});
+    if (auto code = parseArguments(
+            parser, "monitor",
+            QStringLiteral("Watches a fleet over VDA 5050 for a while and prints every robot seen with "
+                           "its last state, and the counts of messages received, rejected and dropped."),
+            args, 0))
         return *code;
     bool ok = false;
     const double seconds = parser.value(duration).toDouble(&ok);
@@ -159,29 +178,34 @@ int runMonitor(const QStringList& args) {
     QJsonArray problems;
     for (LinkStatus* s : link.statuses())
         for (const LinkStatus::Problem& p : s->problems())
-            problems.append(QJsonObject{{QStringLiteral("message"), p.message}, {QStringLiteral("hint"), p.hint}, {QStringLiteral("count"), p.count}});
+            problems.append(QJsonObject{{QStringLiteral("message"), p.message},
+                                        {QStringLiteral("hint"), p.hint},
+                                        {QStringLiteral("count"), p.count}});
     if (parser.isSet(json)) {
         QJsonArray list;
         for (const RobotStatus& r : robots)
             list.append(robotJson(fleet, r));
         out() << QJsonDocument(QJsonObject{{QStringLiteral("robots"), list},
-                                           {QStringLiteral("messages"), QJsonObject{{QStringLiteral("received"), counts.received},
-                                                                                    {QStringLiteral("rejected"), counts.rejected},
-                                                                                    {QStringLiteral("dropped"), counts.dropped}}},
+                                           {QStringLiteral("messages"),
+                                            QJsonObject{{QStringLiteral("received"), counts.received},
+                                                        {QStringLiteral("rejected"), counts.rejected},
+                                                        {QStringLiteral("dropped"), counts.dropped}}},
                                            {QStringLiteral("problems"), problems}})
                      .toJson(QJsonDocument::Indented);
     } else {
         for (const RobotStatus& r : robots) {
-            out() << r.key.toString() << ": " << (r.connection ? toString(*r.connection) : QStringLiteral("?"));
+            out() << r.key.toString() << ": "
+                  << (r.connection ? toString(*r.connection) : QStringLiteral("?"));
             if (r.position)
                 out() << ", " << r.position->mapId << " (" << QString::number(r.position->x, 'f', 2) << ", "
                       << QString::number(r.position->y, 'f', 2) << ")";
             if (r.batteryCharge)
                 out() << ", battery " << QString::number(*r.batteryCharge, 'f', 0) << " %";
-            out() << (r.driving ? ", driving" : "") << (fleet.liveness(r) != Liveness::Live ? ", stale" : "") << '\n';
+            out() << (r.driving ? ", driving" : "") << (fleet.liveness(r) != Liveness::Live ? ", stale" : "")
+                  << '\n';
         }
-        out() << robots.size() << " robot(s); messages received " << counts.received << ", rejected " << counts.rejected
-              << ", dropped " << counts.dropped << '\n';
+        out() << robots.size() << " robot(s); messages received " << counts.received << ", rejected "
+              << counts.rejected << ", dropped " << counts.dropped << '\n';
         for (const QJsonValue& p : problems)
             out() << "problem: " << p.toObject().value(QStringLiteral("message")).toString() << '\n';
     }

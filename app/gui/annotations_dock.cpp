@@ -2,6 +2,7 @@
 
 #include "annotations_model.h"
 
+#include "model/live_topology.h"
 #include "model/project_validator.h"
 
 #include <QComboBox>
@@ -124,13 +125,27 @@ void AnnotationsDock::setDocument(Document* document) {
     checkNow();
 }
 
+void AnnotationsDock::setTopology(LiveTopology* topology) {
+    if (m_topology)
+        disconnect(m_topology, nullptr, m_checkTimer, nullptr);
+    m_topology = topology;
+    if (m_topology)
+        connect(m_topology, &LiveTopology::topologyChanged, m_checkTimer, qOverload<>(&QTimer::start));
+    m_checkTimer->start();
+}
+
 void AnnotationsDock::checkNow() {
     m_checkTimer->stop();
     m_problems->clear();
     if (!m_document)
         return;
     const Project& project = m_document->project();
-    for (const Problem& p : validateProject(project)) {
+    std::vector<Problem> problems = validateProject(project);
+    if (m_topology)
+        for (const Problem& p : m_topology->problems())
+            if (std::find(problems.begin(), problems.end(), p) == problems.end())
+                problems.push_back(p);
+    for (const Problem& p : problems) {
         auto* item = new QListWidgetItem(p.toString(project), m_problems);
         item->setData(Qt::UserRole, int(p.kind));
         item->setData(Qt::UserRole + 1, p.id);

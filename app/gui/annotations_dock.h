@@ -3,6 +3,7 @@
 #include "widgets/map_editor/selection_model.h"
 
 #include <QDockWidget>
+#include <QPointer>
 
 class QComboBox;
 class QLineEdit;
@@ -13,6 +14,7 @@ class QTimer;
 namespace waymark {
 
 class AnnotationsFilter;
+class LiveTopology;
 class AnnotationsModel;
 
 /// All POIs and switching nodes of the project in a filterable, sortable table, and the project's
@@ -24,6 +26,8 @@ public:
     explicit AnnotationsDock(SelectionModel* selection, QWidget* parent = nullptr);
 
     void setDocument(Document* document);
+    /// Adds the topology's problems (unreachable pairs, nodes a robot cannot stand on) to the list.
+    void setTopology(LiveTopology* topology);
     QTableView* table() const { return m_table; }
     QLineEdit* filterEdit() const { return m_filter; }
     QListWidget* problems() const { return m_problems; }
@@ -39,6 +43,7 @@ private:
     void selectionModelChanged();
 
     Document* m_document = nullptr;
+    QPointer<LiveTopology> m_topology;
     SelectionModel* m_selection;
     AnnotationsModel* m_model;
     AnnotationsFilter* m_proxy;

@@ -2,10 +2,13 @@
 
 #include "main_window.h"
 
+#include "widgets/floor_stack/vtk_gl_widget.h"
 #include "widgets/map_editor/map_view.h"
+#include "widgets/map_editor/route_panel.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QSurfaceFormat>
 #include <QTimer>
 
 #include <cstdio>
@@ -20,6 +23,8 @@ int runGui(int argc, char** argv) {
                    stderr);
         return 2;
     }
+    // VTK's floor stack needs an OpenGL 3.2 core context: the default format is set before anything GL.
+    QSurfaceFormat::setDefaultFormat(VtkGlWidget::defaultFormat());
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("Waymark"));
     QApplication::setApplicationName(QStringLiteral("Waymark"));
@@ -41,7 +46,13 @@ int runGui(int argc, char** argv) {
     const QCommandLineOption colors(QStringLiteral("colors"),
                                     QStringLiteral("Colour scheme: map, high-contrast or costmap."),
                                     QStringLiteral("scheme"));
-    parser.addOptions({screenshot, map, select, topology, size, colors});
+    const QCommandLineOption routeFrom(QStringLiteral("route-from"),
+                                       QStringLiteral("Show the route from this POI (name)."),
+                                       QStringLiteral("name"));
+    const QCommandLineOption routeTo(QStringLiteral("route-to"), QStringLiteral("... to this POI (name)."),
+                                     QStringLiteral("name"));
+    const QCommandLineOption stack(QStringLiteral("floor-stack"), QStringLiteral("Show the 3D floor stack."));
+    parser.addOptions({screenshot, map, select, topology, size, colors, routeFrom, routeTo, stack});
     parser.addPositionalArgument(QStringLiteral("project"), QStringLiteral("A project to open."),
                                  QStringLiteral("[project]"));
     parser.process(app);
@@ -60,6 +71,18 @@ int runGui(int argc, char** argv) {
         if (const auto scheme = colorSchemeFromString(parser.value(colors)))
             window.setColorScheme(*scheme);
     window.show();
+    if (parser.isSet(routeFrom) && parser.isSet(routeTo)) {
+        const Poi* from = window.document()->project().poiByName(parser.value(routeFrom));
+        const Poi* to = window.document()->project().poiByName(parser.value(routeTo));
+        if (from && to) {
+            window.routePanel()->setStart(from->id);
+            window.routePanel()->setGoal(to->id);
+            window.routePanel()->parentWidget()->show();
+            window.routePanel()->parentWidget()->raise();
+        }
+    }
+    if (parser.isSet(stack))
+        window.showFloorStack();
     if (parser.isSet(select))
         if (const Poi* poi = window.document()->project().poiByName(parser.value(select)))
             window.jumpTo({ObjectKind::Poi, poi->id});

@@ -22,6 +22,7 @@
 #include <QMimeData>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QToolBar>
 #include <QUndoView>
 
@@ -38,12 +39,21 @@ MainWindow::MainWindow(QWidget* parent)
     , m_selection(new SelectionModel(this))
     , m_tools(new ToolManager(this))
     , m_view(new MapView)
+    , m_centralTabs(new QTabWidget)
     , m_autosaver(new Autosaver(this))
     , m_cursorLabel(new QLabel)
     , m_zoomLabel(new QLabel) {
     setObjectName(QStringLiteral("MainWindow"));
     setAcceptDrops(true);
-    setCentralWidget(m_view);
+    // The 2D editor of one map, and the 3D stack of all floors (built when first shown).
+    m_centralTabs->addTab(m_view, QStringLiteral("Map"));
+    m_centralTabs->addTab(new QWidget, QStringLiteral("Floor stack"));
+    m_centralTabs->setDocumentMode(true);
+    connect(m_centralTabs, &QTabWidget::currentChanged, this, [this](int index) {
+        if (index == 1)
+            showFloorStack();
+    });
+    setCentralWidget(m_centralTabs);
     m_tools->addStandardTools();
     m_tools->setView(m_view);
     m_view->setToolManager(m_tools);
@@ -63,6 +73,7 @@ MainWindow::MainWindow(QWidget* parent)
 
     createDocks();
     createActions();
+    createProjectMenu();
     resize(1400, 900);
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
@@ -73,6 +84,7 @@ MainWindow::MainWindow(QWidget* parent)
 MainWindow::~MainWindow() {
     // Everything that looks at the document lets go of it before it is destroyed (the docks are
     // destroyed later, with the widget tree, and may still paint on the way).
+    detachDocumentTools();
     m_view->setMapScene(nullptr);
     m_scene.reset();
     m_mapsFloors->setDocument(nullptr);
@@ -96,6 +108,11 @@ void MainWindow::createDocks() {
     addDockWidget(Qt::LeftDockWidgetArea, m_annotations);
     addDockWidget(Qt::RightDockWidgetArea, m_properties);
     addDockWidget(Qt::RightDockWidgetArea, history);
+    m_routeDock = new QDockWidget(QStringLiteral("Route"), this);
+    m_routeDock->setObjectName(QStringLiteral("RouteDock"));
+    addDockWidget(Qt::RightDockWidgetArea, m_routeDock);
+    tabifyDockWidget(history, m_routeDock);
+    history->raise();
     resizeDocks({m_mapsFloors, m_properties}, {330, 340}, Qt::Horizontal);
     resizeDocks({m_properties, history}, {640, 160}, Qt::Vertical);
     resizeDocks({m_mapsFloors, m_annotations}, {260, 540}, Qt::Vertical);
@@ -198,6 +215,7 @@ void MainWindow::createActions() {
 }
 
 void MainWindow::setDocument(std::unique_ptr<Document> document) {
+    detachDocumentTools();
     m_view->setMapScene(nullptr);
     m_scene.reset();
     m_mapsFloors->setOpenMap(QString());
@@ -227,6 +245,7 @@ void MainWindow::setDocument(std::unique_ptr<Document> document) {
     connect(m_document.get(), &Document::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_document.get(), &Document::filePathChanged, this, &MainWindow::updateTitle);
     updateTitle();
+    attachDocumentTools();
 
     // Start on the first map of the lowest floor.
     const Project& project = m_document->project();
@@ -367,6 +386,8 @@ void MainWindow::openMap(const QString& mapId) {
     m_scene = std::move(scene);
     m_selection->clear();
     m_mapsFloors->setOpenMap(mapId);
+    updateTopologyOverlay();
+    updateRouteOverlays();
 }
 
 void MainWindow::setTopologyVisible(bool visible) {
@@ -388,8 +409,10 @@ void MainWindow::jumpTo(const ObjectRef& ref, const QString& preferredMapId) {
     } else if (ref.kind == ObjectKind::Map) {
         mapId = ref.id;
     }
-    if (!mapId.isEmpty())
+    if (!mapId.isEmpty()) {
         openMap(mapId);
+        m_centralTabs->setCurrentIndex(0);
+    }
     if (ref.kind == ObjectKind::Poi || ref.kind == ObjectKind::SwitchingNode) {
         m_selection->setSelection({ref});
         if (m_scene)

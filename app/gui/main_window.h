@@ -7,17 +7,22 @@
 #include "widgets/map_editor/selection_model.h"
 
 #include <QMainWindow>
+#include <QPointer>
 
 #include <memory>
 
 class QAction;
 class QLabel;
+class QTabWidget;
 class QUndoView;
 
 namespace waymark {
 
 class AnnotationsDock;
 class Autosaver;
+class FloorStackView;
+class LiveTopology;
+class RoutePanel;
 class MapScene;
 class MapView;
 class MapsFloorsDock;
@@ -61,6 +66,11 @@ public:
     AnnotationsDock* annotationsDock() const { return m_annotations; }
     MapsFloorsDock* mapsFloorsDock() const { return m_mapsFloors; }
     Autosaver* autosaver() const { return m_autosaver; }
+    LiveTopology* topology() const { return m_topology; }
+    RoutePanel* routePanel() const { return m_routePanel; }
+    /// Shows the 3D floor stack (created the first time it is shown for a document).
+    FloorStackView* showFloorStack();
+    FloorStackView* floorStack() const { return m_floorStack; }
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -75,6 +85,13 @@ private:
     void importMapInteractively();
     void importMapFile(const QString& path);
     void deleteSelection();
+    void createProjectMenu();
+    /// Builds what belongs to one document: its live topology, the route panel.
+    void attachDocumentTools();
+    void detachDocumentTools();
+    void updateTopologyOverlay();
+    void updateRouteOverlays();
+    void showLeg(const QString& mapId, const QVector<QPointF>& path);
     QString lastDirectory() const;
     void rememberDirectory(const QString& file);
 
@@ -84,6 +101,12 @@ private:
     SelectionModel* m_selection;
     ToolManager* m_tools;
     MapView* m_view;
+    QTabWidget* m_centralTabs;
+    FloorStackView* m_floorStack = nullptr;
+    LiveTopology* m_topology = nullptr;
+    RoutePanel* m_routePanel = nullptr;
+    QDockWidget* m_routeDock = nullptr;
+    QPointer<QWidget> m_doorplates;
     MapsFloorsDock* m_mapsFloors = nullptr;
     AnnotationsDock* m_annotations = nullptr;
     PropertiesDock* m_properties = nullptr;

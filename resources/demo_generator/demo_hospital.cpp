@@ -4,6 +4,7 @@
 
 #include "io/project_file.h"
 #include "io/ros_map.h"
+#include "model/map_alignment.h"
 
 #include <QDir>
 
@@ -342,6 +343,7 @@ Status writeDemoHospital(const QString& dirPath) {
         map.name = QString::fromUtf8(spec.name);
         map.floorId = QString::fromLatin1(spec.floorId);
         map.sourcePath = QStringLiteral("maps/%1.yaml").arg(id);
+        map.grid = std::make_shared<const OccupancyGrid>(grid);
         project.maps.push_back(std::move(map));
     }
 
@@ -382,6 +384,15 @@ Status writeDemoHospital(const QString& dirPath) {
     project.maps[std::size_t(project.indexOf<LocalMap>(QStringLiteral("tunnel")))].scheduleId =
         QStringLiteral("tunnel-rush");
 
+    // Each floor's maps placed in one frame from the tags they share, as "Align maps from shared tags"
+    // does in the editor: the floor stack then shows the building as it is.
+    for (const FloorAlignment& floor : alignMaps(project).floors)
+        for (const AlignedMap& aligned : floor.maps) {
+            const Pose2D p = aligned.placement;
+            project.maps[std::size_t(project.indexOf<LocalMap>(aligned.mapId))].floorPlacement =
+                Pose2D{std::round(p.x * 1000) / 1000, std::round(p.y * 1000) / 1000,
+                       std::round(p.theta * 1e5) / 1e5};
+        }
     return writeProjectFile(dir.filePath(QStringLiteral("bispebjerg.waymark")), project);
 }
 

@@ -303,6 +303,16 @@ TEST(AlignCommand, PrintsAndSavesFloorPlacements) {
 
     QTemporaryDir dir;
     const QString project = copyDemo(dir);
+    // The demo ships aligned: take its placements away first.
+    QJsonObject root = QJsonDocument::fromJson(test::readFile(project)).object();
+    QJsonArray maps = root[QStringLiteral("maps")].toArray();
+    for (int i = 0; i < maps.size(); ++i) {
+        QJsonObject m = maps[i].toObject();
+        m.remove(QStringLiteral("placement"));
+        maps.replace(i, m);
+    }
+    root.insert(QStringLiteral("maps"), maps);
+    test::writeFile(project, QJsonDocument(root).toJson());
     const CliResult save = runCli({QStringLiteral("align"), project, QStringLiteral("--save")});
     ASSERT_EQ(save.exitCode, 0) << save.err.toStdString();
     EXPECT_TRUE(save.out.contains(QStringLiteral("saved 8 placement(s)")));

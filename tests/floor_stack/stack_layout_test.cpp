@@ -18,6 +18,9 @@ Project demo() {
     EXPECT_TRUE(p);
     Project project = std::move(p).value();
     EXPECT_TRUE(loadProjectMaps(project, path).empty());
+    // Without the placements the demo ships with: these tests are about laying out unplaced maps.
+    for (LocalMap& m : project.maps)
+        m.floorPlacement.reset();
     return project;
 }
 

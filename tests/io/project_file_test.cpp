@@ -240,8 +240,9 @@ TEST(ProjectFile, AVersionOneProjectIsMigratedAndSavedAsTheCurrentVersion) {
     QTemporaryDir dir;
     const QString saved = dir.filePath(QStringLiteral("p.waymark"));
     ASSERT_FALSE(writeProjectFile(saved, project.value()));
-    EXPECT_EQ(QJsonDocument::fromJson(test::readFile(saved)).object().value(QStringLiteral("version")).toInt(),
-              kProjectFormatVersion);
+    EXPECT_EQ(
+        QJsonDocument::fromJson(test::readFile(saved)).object().value(QStringLiteral("version")).toInt(),
+        kProjectFormatVersion);
     auto again = readProjectFile(saved);
     ASSERT_TRUE(again);
     EXPECT_EQ(again.value().pois, project.value().pois);

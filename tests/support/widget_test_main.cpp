@@ -4,6 +4,9 @@
 // so tests never touch a user's configuration.
 #include <QApplication>
 #include <QStandardPaths>
+#include <QSurfaceFormat>
+
+#include "widgets/floor_stack/vtk_gl_widget.h"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +14,7 @@ int main(int argc, char** argv) {
     if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
     QStandardPaths::setTestModeEnabled(true);
+    QSurfaceFormat::setDefaultFormat(waymark::VtkGlWidget::defaultFormat()); // as the app: VTK's floor stack
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("WaymarkTests"));
     QApplication::setApplicationName(QStringLiteral("WaymarkTests"));

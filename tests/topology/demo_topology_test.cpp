@@ -198,8 +198,16 @@ TEST(DemoAlignment, RecoversTheTrueRelativeFramesOfTheMaps) {
     EXPECT_EQ(pairs, 2 * (4 + 3)); // tag-sharing pairs, both ways: 4 on the 1st floor, 3 on the ground floor
 }
 
+/// The demo as the generator had it before aligning (it ships aligned).
+Project loadUnplacedDemo() {
+    Project p = loadDemo();
+    for (LocalMap& m : p.maps)
+        m.floorPlacement.reset();
+    return p;
+}
+
 TEST(DemoAlignment, StoresThePlacementsAsOneUndoableStep) {
-    Document doc(loadDemo(), QString());
+    Document doc(loadUnplacedDemo(), QString());
     const AlignmentResult result = alignMaps(doc.project());
     const int before = doc.undoStack()->count();
     EXPECT_EQ(applyAlignment(doc, result), 8);
@@ -215,7 +223,7 @@ TEST(DemoAlignment, StoresThePlacementsAsOneUndoableStep) {
     // With placements the routing heuristic works across maps: the same routes, fewer expansions.
     doc.undoStack()->redo();
     const Topology placedTopology = TopologyBuilder().build(doc.project());
-    const Project plain = loadDemo();
+    const Project plain = loadUnplacedDemo();
     const Topology plainTopology = TopologyBuilder().build(plain);
     const Router withPlacements(placedTopology, plain.schedules), without(plainTopology, plain.schedules);
     const QString from = poiId(plain, "Intensive Care Station"), to = poiId(plain, "Kitchen");

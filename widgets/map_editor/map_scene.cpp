@@ -43,8 +43,13 @@ MapScene::MapScene(Document* document, SelectionModel* selection, const QString&
         syncPoi(poi->id);
     for (const SwitchingNode* node : m_document->project().switchingNodesOnMap(mapId))
         syncSwitchingNode(node->id);
-    updateTopology();
     onSelectionChanged();
+
+    m_route = addPath(QPainterPath());
+    QPen routePen(QColor(255, 120, 0, 220), 5.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+    routePen.setCosmetic(true);
+    m_route->setPen(routePen);
+    m_route->setZValue(6);
 
     connect(m_document, &Document::changed, this, &MapScene::onDocumentChanged);
     connect(m_selection, &SelectionModel::selectionChanged, this, &MapScene::onSelectionChanged);
@@ -115,7 +120,38 @@ void MapScene::setCompactAnnotations(bool compact) {
 
 void MapScene::setTopologyVisible(bool visible) {
     m_topology->setVisible(visible);
-    updateTopology();
+}
+
+void MapScene::setTopologyPaths(const std::vector<std::vector<Point2D>>& reachable,
+                                const std::vector<std::pair<Point2D, Point2D>>& unreachable) {
+    std::vector<QPolygonF> paths;
+    paths.reserve(reachable.size());
+    for (const auto& path : reachable) {
+        QPolygonF polygon;
+        for (const Point2D& p : path)
+            polygon << toScene(p);
+        paths.push_back(std::move(polygon));
+    }
+    std::vector<QLineF> lines;
+    for (const auto& [a, b] : unreachable)
+        lines.emplace_back(toScene(a), toScene(b));
+    m_topology->setPaths(std::move(paths), std::move(lines));
+}
+
+void MapScene::setRoute(const std::vector<std::vector<Point2D>>& legs) {
+    QPainterPath path;
+    for (const auto& leg : legs)
+        for (std::size_t i = 0; i < leg.size(); ++i)
+            i == 0 ? path.moveTo(toScene(leg[i])) : path.lineTo(toScene(leg[i]));
+    m_route->setPath(path);
+}
+
+bool MapScene::hasRoute() const {
+    return !m_route->path().isEmpty();
+}
+
+QRectF MapScene::routeBounds() const {
+    return m_route->path().boundingRect();
 }
 
 bool MapScene::topologyVisible() const {
@@ -203,7 +239,6 @@ void MapScene::onDocumentChanged(const Change& change) {
     case ObjectKind::Connector:
         return;
     }
-    updateTopology();
 }
 
 void MapScene::onSelectionChanged() {
@@ -246,23 +281,6 @@ void MapScene::setRobots(const std::vector<RobotMarker>& robots) {
         delete it->trail;
         it = m_robots.erase(it);
     }
-}
-
-void MapScene::updateTopology() {
-    // Kept only while shown: a map with thousands of nodes has millions of pairs.
-    if (!m_topology->isVisible()) {
-        m_topology->setPaths({}, {});
-        return;
-    }
-    // Local topology: every node of a map reaches every other one (DESIGN.md §1).
-    std::vector<QPointF> nodes;
-    for (AnnotationItem* item : std::as_const(m_items))
-        nodes.push_back(item->pos());
-    std::vector<QPolygonF> lines;
-    for (std::size_t i = 0; i < nodes.size(); ++i)
-        for (std::size_t j = i + 1; j < nodes.size(); ++j)
-            lines.push_back(QPolygonF{nodes[i], nodes[j]});
-    m_topology->setPaths(std::move(lines), {});
 }
 
 } // namespace waymark

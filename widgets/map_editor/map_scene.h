@@ -58,8 +58,16 @@ public:
 
     /// Compact markers (no labels) for every annotation, or full ones.
     void setCompactAnnotations(bool compact);
+    /// The local topology of this map, from the global topology: the grid path of every pair of nodes a
+    /// robot can travel between (map frame), and the pairs it cannot.
+    void setTopologyPaths(const std::vector<std::vector<Point2D>>& reachable,
+                          const std::vector<std::pair<Point2D, Point2D>>& unreachable);
     void setTopologyVisible(bool visible);
     bool topologyVisible() const;
+    /// The legs of a route that run on this map (map frame), drawn over the grid; empty clears.
+    void setRoute(const std::vector<std::vector<Point2D>>& legs);
+    bool hasRoute() const;
+    QRectF routeBounds() const;
 
     /// The live robots on this map (others are removed); items are updated in place by id.
     void setRobots(const std::vector<RobotMarker>& robots);
@@ -79,7 +87,6 @@ private:
     void syncSwitchingNode(const QString& id);
     void removeItem(const ObjectRef& ref);
     void updateWarning(AnnotationItem* item, const Pose2D& pose);
-    void updateTopology();
 
     Document* m_document;
     SelectionModel* m_selection;
@@ -89,6 +96,7 @@ private:
     double m_originYaw = 0.0;
     GridLayerItem* m_gridLayer = nullptr;
     TopologyOverlayItem* m_topology = nullptr;
+    QGraphicsPathItem* m_route = nullptr;
     QHash<QString, AnnotationItem*> m_items;
     struct RobotItems {
         RobotItem* body = nullptr;

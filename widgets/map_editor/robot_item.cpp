@@ -22,7 +22,9 @@ QColor robotColor(RobotLook look) {
     return Qt::black;
 }
 
-RobotItem::RobotItem(QString id, QGraphicsItem* parent) : QGraphicsItem(parent), m_id(std::move(id)) {
+RobotItem::RobotItem(QString id, QGraphicsItem* parent)
+    : QGraphicsItem(parent)
+    , m_id(std::move(id)) {
     setFlag(ItemIgnoresTransformations);
     setZValue(30);
 }
@@ -36,7 +38,9 @@ void RobotItem::setMarker(const RobotMarker& marker, double sceneHeading) {
     update();
 }
 
-QRectF RobotItem::boundingRect() const { return QRectF(-22, -22, 44 + 10 + 8.0 * m_label.size(), 44); }
+QRectF RobotItem::boundingRect() const {
+    return QRectF(-22, -22, 44 + 10 + 8.0 * m_label.size(), 44);
+}
 
 void RobotItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
     painter->setRenderHint(QPainter::Antialiasing);
@@ -66,7 +70,8 @@ void RobotItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidge
     font.setPixelSize(11);
     font.setBold(true);
     painter->setFont(font);
-    const QRectF text = painter->fontMetrics().boundingRect(m_label).translated(20, 18).adjusted(-3, -1, 3, 1);
+    const QRectF text =
+        painter->fontMetrics().boundingRect(m_label).translated(20, 18).adjusted(-3, -1, 3, 1);
     painter->setPen(Qt::NoPen);
     painter->setBrush(QColor(255, 255, 255, 215));
     painter->drawRoundedRect(text, 3, 3);
