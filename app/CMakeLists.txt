@@ -25,8 +25,12 @@ add_library(waymark_gui STATIC
     gui/annotations_dock.cpp
     gui/annotations_model.cpp
     gui/autosaver.cpp
+    gui/connections_dock.cpp
+    gui/fleet_dock.cpp
+    gui/live_session.cpp
     gui/gui_main.cpp
     gui/main_window.cpp
+    gui/main_window_live.cpp
     gui/main_window_project_tools.cpp
     gui/maps_floors_dock.cpp
     gui/pose_editor.cpp

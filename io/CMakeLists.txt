@@ -27,6 +27,7 @@ add_library(waymark_io STATIC
     live/live_link.cpp
     live/message_ingest.cpp
     live/mqtt_client.cpp
+    live/route_order.cpp
     live/vda5050_codec.cpp
     live/vda5050_order.cpp
     live/vda5050_schemas.cpp

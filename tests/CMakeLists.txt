@@ -69,7 +69,8 @@ add_dependencies(waymark_cli_tests waymark)
 target_compile_definitions(waymark_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:waymark>")
 
 waymark_test(waymark_gui_tests WIDGETS
-    SOURCES gui/main_window_test.cpp gui/editing_test.cpp gui/large_map_test.cpp gui/gui_test_helpers.cpp
+    SOURCES gui/main_window_test.cpp gui/editing_test.cpp gui/large_map_test.cpp gui/live_gui_test.cpp
+            gui/gui_test_helpers.cpp
     LIBS waymark_gui)
 
 # map-info checked against an independent reading of the maps (pure Python, no shared code).

@@ -2,6 +2,7 @@
 
 #include "annotations_dock.h"
 #include "autosaver.h"
+#include "live_session.h"
 #include "maps_floors_dock.h"
 #include "project_session.h"
 #include "properties_dock.h"
@@ -72,6 +73,7 @@ MainWindow::MainWindow(QWidget* parent)
     });
 
     createDocks();
+    createLiveDocks();
     createActions();
     createProjectMenu();
     resize(1400, 900);
@@ -246,6 +248,7 @@ void MainWindow::setDocument(std::unique_ptr<Document> document) {
     connect(m_document.get(), &Document::filePathChanged, this, &MainWindow::updateTitle);
     updateTitle();
     attachDocumentTools();
+    m_live->setProject(m_document.get());
 
     // Start on the first map of the lowest floor.
     const Project& project = m_document->project();
@@ -388,6 +391,7 @@ void MainWindow::openMap(const QString& mapId) {
     m_mapsFloors->setOpenMap(mapId);
     updateTopologyOverlay();
     updateRouteOverlays();
+    updateRobots();
 }
 
 void MainWindow::setTopologyVisible(bool visible) {

@@ -4,6 +4,7 @@
 
 #include "io/grid_image.h"
 #include "model/document.h"
+#include "model/robot_report.h"
 #include "widgets/map_editor/selection_model.h"
 
 #include <QMainWindow>
@@ -20,7 +21,10 @@ namespace waymark {
 
 class AnnotationsDock;
 class Autosaver;
+class ConnectionsDock;
+class FleetDock;
 class FloorStackView;
+class LiveSession;
 class LiveTopology;
 class RoutePanel;
 class MapScene;
@@ -71,6 +75,11 @@ public:
     /// Shows the 3D floor stack (created the first time it is shown for a document).
     FloorStackView* showFloorStack();
     FloorStackView* floorStack() const { return m_floorStack; }
+    LiveSession* liveSession() const { return m_live; }
+    FleetDock* fleetDock() const { return m_fleetDock; }
+    /// Plans a route from where the robot is to a POI and sends it as a VDA 5050 order; false (with the
+    /// reason in the status bar) when there is no route or no link to the robot.
+    bool sendRobotTo(const RobotKey& robot, const QString& poiId);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -92,6 +101,10 @@ private:
     void updateTopologyOverlay();
     void updateRouteOverlays();
     void showLeg(const QString& mapId, const QVector<QPointF>& path);
+    void createLiveDocks();
+    void updateRobots();
+    void centreOnRobot(const RobotKey& robot);
+    void askWhereToSend(const RobotKey& robot);
     QString lastDirectory() const;
     void rememberDirectory(const QString& file);
 
@@ -107,6 +120,10 @@ private:
     RoutePanel* m_routePanel = nullptr;
     QDockWidget* m_routeDock = nullptr;
     QPointer<QWidget> m_doorplates;
+    LiveSession* m_live = nullptr;
+    FleetDock* m_fleetDock = nullptr;
+    ConnectionsDock* m_connectionsDock = nullptr;
+    qint64 m_lastStackRobotsMs = 0;
     MapsFloorsDock* m_mapsFloors = nullptr;
     AnnotationsDock* m_annotations = nullptr;
     PropertiesDock* m_properties = nullptr;

@@ -35,12 +35,14 @@ QJsonObject encodeOrder(const Order& order) {
                          {QStringLiteral("sequenceId"), n.sequenceId},
                          {QStringLiteral("released"), n.released},
                          {QStringLiteral("actions"), QJsonArray()}};
-        if (n.position)
-            node.insert(QStringLiteral("nodePosition"),
-                        QJsonObject{{QStringLiteral("x"), n.position->x},
-                                    {QStringLiteral("y"), n.position->y},
-                                    {QStringLiteral("theta"), n.position->theta},
-                                    {QStringLiteral("mapId"), n.position->mapId}});
+        if (n.position) {
+            QJsonObject p{{QStringLiteral("x"), n.position->x},
+                          {QStringLiteral("y"), n.position->y},
+                          {QStringLiteral("mapId"), n.position->mapId}};
+            if (n.position->theta)
+                p.insert(QStringLiteral("theta"), *n.position->theta);
+            node.insert(QStringLiteral("nodePosition"), p);
+        }
         nodes.append(node);
     }
     QJsonArray edges;
@@ -78,11 +80,13 @@ std::variant<Order, DecodeFailure> decodeOrder(const QString& topic, const QJson
         OrderNode node{n.value(QStringLiteral("nodeId")).toString(),
                        qint64(n.value(QStringLiteral("sequenceId")).toDouble()),
                        n.value(QStringLiteral("released")).toBool(), std::nullopt};
-        if (const QJsonObject p = n.value(QStringLiteral("nodePosition")).toObject(); !p.isEmpty())
+        if (const QJsonObject p = n.value(QStringLiteral("nodePosition")).toObject(); !p.isEmpty()) {
             node.position =
-                AgvPosition{p.value(QStringLiteral("x")).toDouble(), p.value(QStringLiteral("y")).toDouble(),
-                            p.value(QStringLiteral("theta")).toDouble(),
-                            p.value(QStringLiteral("mapId")).toString(), true};
+                NodePosition{p.value(QStringLiteral("x")).toDouble(), p.value(QStringLiteral("y")).toDouble(),
+                             std::nullopt, p.value(QStringLiteral("mapId")).toString()};
+            if (p.value(QStringLiteral("theta")).isDouble())
+                node.position->theta = p.value(QStringLiteral("theta")).toDouble();
+        }
         order.nodes << node;
     }
     for (const QJsonValue& v : message.value(QStringLiteral("edges")).toArray()) {

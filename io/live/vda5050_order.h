@@ -6,11 +6,19 @@
 
 namespace waymark {
 
+/// Where an order node is: on a local map; with a heading only where the robot must face one.
+struct NodePosition {
+    double x = 0.0;
+    double y = 0.0;
+    std::optional<double> theta;
+    QString mapId;
+};
+
 struct OrderNode {
     QString nodeId;
     qint64 sequenceId = 0;
     bool released = true;
-    std::optional<AgvPosition> position; ///< nodePosition: x, y, theta and the local map's id
+    std::optional<NodePosition> position;
 };
 
 struct OrderEdge {

@@ -114,8 +114,8 @@ TEST_F(LinkTest, OrdersGoToTheRobotsConnection) {
     }));
     const Order order =
         makeOrder({QStringLiteral("sim"), QStringLiteral("r1")}, QStringLiteral("o-1"),
-                  {{QStringLiteral("a"), 0, true, AgvPosition{1, 1, 0, QStringLiteral("icu"), true}},
-                   {QStringLiteral("b"), 0, true, AgvPosition{5, 1, 0, QStringLiteral("icu"), true}}});
+                  {{QStringLiteral("a"), 0, true, NodePosition{1, 1, 0, QStringLiteral("icu")}},
+                   {QStringLiteral("b"), 0, true, NodePosition{5, 1, 0, QStringLiteral("icu")}}});
     ASSERT_TRUE(link.sendOrder(order));
     ASSERT_TRUE(waitFor([&] { return frames.count() == 1; }));
     EXPECT_EQ(frames.at(0).at(0).toString(), QStringLiteral("uagv/v2/sim/r1/order"));

@@ -204,8 +204,8 @@ TEST(Vda5050Codec, EncodedMessagesPassTheIndependentValidator) {
         << output.toStdString();
     const Order order =
         makeOrder(s.header.robot, QStringLiteral("o-9"),
-                  {{QStringLiteral("poi-1"), 0, true, AgvPosition{1, 2, 0, QStringLiteral("icu"), true}},
-                   {QStringLiteral("sn-1"), 0, true, AgvPosition{3, 4, 0, QStringLiteral("icu"), true}}});
+                  {{QStringLiteral("poi-1"), 0, true, NodePosition{1, 2, 0, QStringLiteral("icu")}},
+                   {QStringLiteral("sn-1"), 0, true, NodePosition{3, 4, 0, QStringLiteral("icu")}}});
     EXPECT_TRUE(validatesIndependently(QStringLiteral("v2.1.0/order.schema"), {encodeOrder(order)}, &output))
         << output.toStdString();
     // And the validator is not a rubber stamp: a state without errors fails.
@@ -217,8 +217,8 @@ TEST(Vda5050Codec, EncodedMessagesPassTheIndependentValidator) {
 TEST(Vda5050Codec, OrdersRoundTrip) {
     const Order order =
         makeOrder({QStringLiteral("sim"), QStringLiteral("r1")}, QStringLiteral("o-9"),
-                  {{QStringLiteral("a"), 0, true, AgvPosition{1, 2, 0.5, QStringLiteral("icu"), true}},
-                   {QStringLiteral("b"), 0, true, AgvPosition{3, 4, 0, QStringLiteral("waiting"), true}},
+                  {{QStringLiteral("a"), 0, true, NodePosition{1, 2, 0.5, QStringLiteral("icu")}},
+                   {QStringLiteral("b"), 0, true, NodePosition{3, 4, 0, QStringLiteral("waiting")}},
                    {QStringLiteral("c"), 0, true, std::nullopt}});
     ASSERT_EQ(order.edges.size(), 2);
     EXPECT_EQ(order.nodes[2].sequenceId, 4);

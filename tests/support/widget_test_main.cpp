@@ -3,6 +3,7 @@
 // widgets that draw with QPainter only. Settings and data folders are QStandardPaths' test locations,
 // so tests never touch a user's configuration.
 #include <QApplication>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 
@@ -18,6 +19,8 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("WaymarkTests"));
     QApplication::setApplicationName(QStringLiteral("WaymarkTests"));
+    // Every window a test opens listens for the live link on a port of its own.
+    QSettings().setValue(QStringLiteral("live/linkPort"), 0);
     ::testing::InitGoogleTest(&argc, argv);
     return RUN_ALL_TESTS();
 }

@@ -22,6 +22,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -34,6 +35,7 @@ constexpr double kSelectedColor[3] = {0.84, 0.15, 0.16};
 constexpr double kNodeColor[3] = {0.9, 0.47, 0.0};
 constexpr double kConnectorColor[3] = {0.49, 0.23, 0.75};
 constexpr double kRouteColor[3] = {0.1, 0.65, 0.25};
+constexpr double kRobotLabelColor[3] = {0.05, 0.4, 0.2};
 
 // Floors, bottom-up: a light tint multiplied into the map's colours (white free space takes the tint,
 // walls stay black), and a stronger one for the floor's frame and label.
@@ -537,6 +539,72 @@ void FloorStackScene::rebuildRoute() {
         return;
     m_routeActor = tubeActor(points, m_glyphSize * 0.22, kRouteColor);
     m_renderer->AddActor(m_routeActor);
+}
+
+void FloorStackScene::setRobots(std::vector<StackRobot> robots) {
+    m_robots = std::move(robots);
+    rebuildRobots();
+}
+
+void FloorStackScene::rebuildRobots() {
+    for (auto& label : m_robotLabels)
+        m_renderer->RemoveActor(label);
+    m_robotLabels.clear();
+    // Each robot an arrowhead lying on its floor, pointing along its heading.
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    auto polys = vtkSmartPointer<vtkCellArray>::New();
+    auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    colors->SetNumberOfComponents(3);
+    const double size = m_glyphSize * 1.5, lift = m_glyphSize * 0.6;
+    for (const StackRobot& r : m_robots) {
+        const auto at = m_layout.toWorld(r.mapId, {r.pose.x, r.pose.y}, lift);
+        if (!at)
+            continue; // not on a map of the stack
+        const glm::dvec2 h = m_layout.headingToWorld(r.mapId, r.pose.theta);
+        const glm::dvec2 side(-h.y, h.x);
+        const glm::dvec3 tip = *at + glm::dvec3(h * size, 0.0);
+        const glm::dvec3 left = *at + glm::dvec3(-h * size * 0.6 + side * size * 0.6, 0.0);
+        const glm::dvec3 right = *at + glm::dvec3(-h * size * 0.6 - side * size * 0.6, 0.0);
+        const glm::dvec3 top = *at + glm::dvec3(0.0, 0.0, size * 0.5);
+        const vtkIdType base = points->GetNumberOfPoints();
+        for (const glm::dvec3& p : {tip, left, right, top})
+            points->InsertNextPoint(p.x, p.y, p.z);
+        const unsigned char rgb[3] = {static_cast<unsigned char>(r.fatal  ? 220
+                                                                 : r.live ? 30
+                                                                          : 150),
+                                      static_cast<unsigned char>(r.fatal  ? 30
+                                                                 : r.live ? 160
+                                                                          : 150),
+                                      static_cast<unsigned char>(r.fatal  ? 30
+                                                                 : r.live ? 80
+                                                                          : 150)};
+        for (const auto& face : {std::array<vtkIdType, 3>{0, 1, 2}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}) {
+            const vtkIdType ids[3] = {base + face[0], base + face[1], base + face[2]};
+            polys->InsertNextCell(3, ids);
+            colors->InsertNextTypedTuple(rgb);
+        }
+        if (markerLabelsVisible() && m_robotLabels.size() < 50) {
+            auto label = makeLabel(kRobotLabelColor, 12);
+            label->SetInput(r.label.toUtf8().constData());
+            label->SetPosition(top.x, top.y, top.z + size * 0.3);
+            m_renderer->AddActor(label);
+            m_robotLabels.push_back(label);
+        }
+    }
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
+    poly->SetPoints(points);
+    poly->SetPolys(polys);
+    poly->GetCellData()->SetScalars(colors);
+    if (!m_robotActor) {
+        m_robotActor = vtkSmartPointer<vtkActor>::New();
+        auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+        mapper->SetColorModeToDirectScalars();
+        mapper->SetScalarModeToUseCellData();
+        m_robotActor->SetMapper(mapper);
+        m_robotActor->PickableOff();
+        m_renderer->AddActor(m_robotActor);
+    }
+    vtkPolyDataMapper::SafeDownCast(m_robotActor->GetMapper())->SetInputData(poly);
 }
 
 void FloorStackScene::applyCamera(CameraPreset preset) {

@@ -33,6 +33,16 @@ struct StackRouteLeg {
     std::vector<Point2D> points;
 };
 
+/// A live robot on a map of the stack.
+struct StackRobot {
+    QString id;
+    QString label;
+    QString mapId;
+    Pose2D pose;        ///< map frame
+    bool live = true;   ///< fresh data; grey otherwise
+    bool fatal = false; ///< a FATAL error: red
+};
+
 enum class CameraPreset { Isometric, Side, Top };
 
 QString toString(CameraPreset preset);
@@ -65,6 +75,9 @@ public:
     void setOptions(const Project& project, const FloorStackOptions& options);
     const FloorStackOptions& options() const { return m_options; }
     void setRoute(const Project& project, std::vector<StackRouteLeg> route);
+    /// The live robots: one actor for all of them, rebuilt on each call (a few hundred triangles).
+    void setRobots(std::vector<StackRobot> robots);
+    std::size_t robotCount() const { return m_robots.size(); }
     void setSelectedPoi(const Project& project, const QString& poiId);
 
     /// While the camera moves, the names of POIs, tags and maps are hidden (floor names stay): dozens of
@@ -115,6 +128,7 @@ private:
     void syncConnector(const Project& project, const QString& id);
     void syncAllMarkers(const Project& project);
     void rebuildRoute();
+    void rebuildRobots();
     void removeMarker(Marker& marker);
     /// All pins as one actor (one draw for hundreds of POIs); a cell array says whose each cone is.
     void rebuildPins();
@@ -137,6 +151,9 @@ private:
     std::vector<vtkSmartPointer<vtkActor>> m_floorFrames;
     std::vector<StackRouteLeg> m_route;
     vtkSmartPointer<vtkActor> m_routeActor;
+    std::vector<StackRobot> m_robots;
+    vtkSmartPointer<vtkActor> m_robotActor;
+    std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> m_robotLabels;
     QString m_selectedPoi;
     double m_glyphSize = 1.0;
     Stats m_stats;

@@ -130,6 +130,11 @@ void FloorStackView::setRoute(std::vector<StackRouteLeg> route) {
     m_gl->update();
 }
 
+void FloorStackView::setRobots(std::vector<StackRobot> robots) {
+    m_scene->setRobots(std::move(robots));
+    m_gl->update();
+}
+
 void FloorStackView::setSelectedPoi(const QString& poiId) {
     m_scene->setSelectedPoi(m_document->project(), poiId);
     m_gl->update();

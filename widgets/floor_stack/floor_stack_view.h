@@ -32,6 +32,7 @@ public:
     /// Draws a route through the floors; an empty route clears it.
     void setRoute(std::vector<StackRouteLeg> route);
     void setSelectedPoi(const QString& poiId);
+    void setRobots(std::vector<StackRobot> robots);
     void setCamera(CameraPreset preset);
     void setExaggeration(double factor);
     double exaggeration() const;

@@ -1,0 +1,44 @@
+#pragma once
+
+#include "model/fleet_model.h"
+
+#include <QDockWidget>
+
+class QCheckBox;
+class QTableWidget;
+
+namespace waymark {
+
+class LiveSession;
+
+/// The robots the links report: id, state, battery, map and floor, last seen. Clicking a robot centres
+/// the map on it; "Follow" keeps it centred; the context menu sends it to a POI.
+class FleetDock : public QDockWidget {
+    Q_OBJECT
+
+public:
+    FleetDock(LiveSession* session, QWidget* parent = nullptr);
+
+    /// The map names to show instead of ids (unknown ids are shown as such).
+    void setMapNames(QHash<QString, QString> names) { m_mapNames = std::move(names); }
+    std::optional<RobotKey> followed() const;
+    QTableWidget* table() const { return m_table; }
+
+Q_SIGNALS:
+    void robotActivated(const waymark::RobotKey& robot);
+    void sendToPoiRequested(const waymark::RobotKey& robot);
+
+private:
+    void refresh();
+    RobotKey keyAt(int row) const;
+
+    LiveSession* m_session;
+    QTableWidget* m_table;
+    QCheckBox* m_follow;
+    QHash<QString, QString> m_mapNames;
+};
+
+/// A robot's state in a few words: "driving", "FATAL: emergencyStop", "stale 4 s", "offline".
+QString describeRobotState(const RobotStatus& robot, Liveness liveness, qint64 nowMs);
+
+} // namespace waymark

@@ -1,0 +1,143 @@
+// Live robots in the editor: a robot on the embedded socket link shows up in the Fleet dock and on its
+// map, turns grey when it falls silent, and can be sent to a POI.
+#include "gui_test_helpers.h"
+
+#include "app/gui/fleet_dock.h"
+#include "app/gui/live_session.h"
+#include "io/live/link_client.h"
+#include "io/live/vda5050_order.h"
+#include "widgets/map_editor/map_scene.h"
+#include "widgets/map_editor/robot_item.h"
+
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+using namespace waymark;
+using namespace waymark::test;
+
+namespace {
+
+bool waitFor(const std::function<bool()>& condition, int timeoutMs = 8000) {
+    QElapsedTimer timer;
+    timer.start();
+    while (!condition() && timer.elapsed() < timeoutMs)
+        QTest::qWait(20);
+    return condition();
+}
+
+StateReport robotOn(const char* map, double x, double y, std::uint64_t headerId = 1) {
+    StateReport s;
+    s.header = {qint64(headerId),
+                QDateTime::currentDateTimeUtc(),
+                QStringLiteral("2.0.0"),
+                {QStringLiteral("sim"), QStringLiteral("r1")}};
+    s.position = AgvPosition{x, y, 0.5, QString::fromLatin1(map), true};
+    s.batteryCharge = 64;
+    s.driving = true;
+    return s;
+}
+
+class LiveGuiTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        window = makeWindow(prompts);
+        ASSERT_TRUE(window->openProject(demo.projectPath()));
+        window->openMap(QStringLiteral("waiting"));
+        const quint16 port = window->liveSession()->linkPort();
+        ASSERT_GT(port, 0);
+        robot = std::make_unique<LinkClient>(QUrl(QStringLiteral("ws://127.0.0.1:%1").arg(port)));
+        robot->open();
+        ASSERT_TRUE(waitFor([&] { return robot->isConnected(); }));
+    }
+
+    DemoCopy demo;
+    RecordedPrompts prompts;
+    std::unique_ptr<MainWindow> window;
+    std::unique_ptr<LinkClient> robot;
+};
+
+} // namespace
+
+TEST_F(LiveGuiTest, ARobotAppearsInTheFleetAndOnItsMap) {
+    const Poi* waiting = window->document()->project().poiByName(QStringLiteral("Waiting Room"));
+    robot->send(QStringLiteral("uagv/v2/sim/r1/state"),
+                encodeState(robotOn("waiting", waiting->pose.x, waiting->pose.y)));
+    ASSERT_TRUE(waitFor([&] { return window->mapScene()->robotItem(QStringLiteral("sim/r1")) != nullptr; }));
+    RobotItem* item = window->mapScene()->robotItem(QStringLiteral("sim/r1"));
+    EXPECT_EQ(item->pos(), window->mapScene()->toScene({waiting->pose.x, waiting->pose.y}));
+    EXPECT_EQ(item->look(), RobotLook::Normal);
+    QTableWidget* table = window->fleetDock()->table();
+    ASSERT_EQ(table->rowCount(), 1);
+    EXPECT_EQ(table->item(0, 0)->text(), QStringLiteral("sim/r1"));
+    EXPECT_EQ(table->item(0, 1)->text(), QStringLiteral("driving"));
+    EXPECT_EQ(table->item(0, 2)->text(), QStringLiteral("64 %"));
+    EXPECT_EQ(table->item(0, 3)->text(), QStringLiteral("Waiting Room"));
+    EXPECT_EQ(table->item(0, 4)->text(), QStringLiteral("1st floor"));
+
+    // On another map, it leaves this one; on a map the project lacks, it is listed as unknown.
+    robot->send(QStringLiteral("uagv/v2/sim/r1/state"), encodeState(robotOn("icu", 2, 2, 2)));
+    ASSERT_TRUE(waitFor([&] { return window->mapScene()->robotCount() == 0; }));
+    robot->send(QStringLiteral("uagv/v2/sim/r1/state"), encodeState(robotOn("parking-deck", 2, 2, 3)));
+    EXPECT_TRUE(waitFor([&] { return table->item(0, 3)->text().contains(QStringLiteral("unknown map")); }));
+}
+
+TEST_F(LiveGuiTest, ASilentRobotTurnsGrey) {
+    window->liveSession()->fleet().setStaleAfterMs(300);
+    robot->send(QStringLiteral("uagv/v2/sim/r1/state"), encodeState(robotOn("waiting", 1, 1)));
+    ASSERT_TRUE(waitFor([&] { return window->mapScene()->robotItem(QStringLiteral("sim/r1")) != nullptr; }));
+    EXPECT_TRUE(waitFor(
+        [&] { return window->mapScene()->robotItem(QStringLiteral("sim/r1"))->look() == RobotLook::Stale; },
+        3000));
+    EXPECT_TRUE(window->fleetDock()->table()->item(0, 1)->text().startsWith(QStringLiteral("stale")));
+}
+
+TEST_F(LiveGuiTest, RepaintsAreCoalescedWhateverTheMessageRate) {
+    QSignalSpy updates(window->liveSession(), &LiveSession::fleetUpdated);
+    QElapsedTimer timer;
+    timer.start();
+    for (int i = 0; i < 400; ++i)
+        robot->send(QStringLiteral("uagv/v2/sim/r1/state"),
+                    encodeState(robotOn("waiting", 1 + i * 0.01, 1, std::uint64_t(i + 1))));
+    ASSERT_TRUE(waitFor([&] {
+        const auto r = window->liveSession()->fleet().robot({QStringLiteral("sim"), QStringLiteral("r1")});
+        return r && r->messages == 400;
+    }));
+    const double seconds = timer.elapsed() / 1000.0;
+    // At most one update per 33 ms, plus the once-a-second refresh.
+    EXPECT_LE(updates.count(), int(seconds / 0.033) + int(seconds) + 2)
+        << updates.count() << " in " << seconds << " s";
+}
+
+TEST_F(LiveGuiTest, SendingARobotToAPoiSendsTheRouteAsAnOrder) {
+    QSignalSpy frames(robot.get(), &LinkClient::frameReceived);
+    const Poi* station = window->document()->project().poiByName(QStringLiteral("Intensive Care Station"));
+    robot->send(QStringLiteral("uagv/v2/sim/r1/state"),
+                encodeState(robotOn("icu", station->pose.x + 1, station->pose.y)));
+    ASSERT_TRUE(waitFor([&] {
+        return window->liveSession()
+            ->fleet()
+            .robot({QStringLiteral("sim"), QStringLiteral("r1")})
+            .has_value();
+    }));
+    const Poi* goal = window->document()->project().poiByName(QStringLiteral("AMA Entrance"));
+    ASSERT_TRUE(window->sendRobotTo({QStringLiteral("sim"), QStringLiteral("r1")}, goal->id));
+    ASSERT_TRUE(waitFor([&] { return frames.count() == 1; }));
+    const auto decoded = decodeOrder(frames.at(0).at(0).toString(), frames.at(0).at(1).toJsonObject());
+    ASSERT_TRUE(std::holds_alternative<Order>(decoded))
+        << std::get<DecodeFailure>(decoded).toString().toStdString();
+    const Order& order = std::get<Order>(decoded);
+    QStringList visits;
+    for (const OrderNode& n : order.nodes)
+        visits << n.nodeId + QLatin1Char('@') + n.position->mapId;
+    // From where it stands, through the three switching nodes (each on both maps), to the entrance.
+    EXPECT_EQ(visits, (QStringList{QStringLiteral("start@icu"), QStringLiteral("sn-1@icu"),
+                                   QStringLiteral("sn-1@waiting"), QStringLiteral("sn-2@waiting"),
+                                   QStringLiteral("sn-2@offices"), QStringLiteral("sn-3@offices"),
+                                   QStringLiteral("sn-3@ama"), goal->id + QStringLiteral("@ama")}));
+    EXPECT_NEAR(*order.nodes.back().position->theta, goal->pose.theta, 1e-9);
+    EXPECT_FALSE(order.nodes.front().position->theta);
+    EXPECT_EQ(order.edges.size(), order.nodes.size() - 1);
+}
