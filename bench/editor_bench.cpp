@@ -4,6 +4,7 @@
 #include "app/gui/main_window.h"
 #include "widgets/map_editor/map_scene.h"
 #include "widgets/map_editor/map_view.h"
+#include "widgets/map_editor/robot_layer_item.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -15,6 +16,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -139,8 +141,51 @@ void BM_ZoomFrame(benchmark::State& state) {
     reportPercentiles(state, ms);
 }
 
+/// A frame of a live fleet: 1000 robots on one 10000 x 10000 map, all moving, markers and trails
+/// updated (as MainWindow::updateRobots does for each coalesced snapshot) and the view repainted.
+void BM_RobotsFrame(benchmark::State& state) {
+    BigMapFixture& f = bigMap();
+    f.view.fitMap();
+    f.view.zoomBy(2.0 / f.view.pixelsPerCell(), f.view.viewport()->rect().center()); // 2 px per cell
+    const int robots = int(state.range(0));
+    std::vector<RobotMarker> markers(static_cast<std::size_t>(robots));
+    QRandomGenerator rng(3);
+    const QPointF centre = f.view.mapToScene(f.view.viewport()->rect().center());
+    const Point2D c = f.scene->toMap(centre);
+    for (int i = 0; i < robots; ++i) {
+        RobotMarker& m = markers[std::size_t(i)];
+        m.id = QStringLiteral("sim/robot-%1").arg(i);
+        m.label = QStringLiteral("robot-%1").arg(i);
+        m.pose = {c.x + rng.bounded(60.0) - 30, c.y + rng.bounded(40.0) - 20, rng.bounded(6.28)};
+    }
+    std::vector<double> ms;
+    for (auto _ : state) {
+        QElapsedTimer timer;
+        timer.start();
+        for (RobotMarker& m : markers) {
+            m.pose.x += 0.05 * std::cos(m.pose.theta);
+            m.pose.y += 0.05 * std::sin(m.pose.theta);
+            m.trail.push_back({m.pose.x, m.pose.y});
+            if (m.trail.size() > 100)
+                m.trail.erase(m.trail.begin());
+        }
+        f.scene->setRobots(markers);
+        f.view.viewport()->repaint();
+        ms.push_back(timer.nsecsElapsed() / 1e6);
+        state.SetIterationTime(ms.back() / 1e3);
+    }
+    f.scene->setRobots({});
+    reportPercentiles(state, ms);
+}
+
 } // namespace
 
+BENCHMARK(BM_RobotsFrame)
+    ->Arg(100)
+    ->Arg(1000)
+    ->UseManualTime()
+    ->Iterations(150)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OpenDemoAndShowFirstMap)->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PanFrame)
     ->Arg(5)

@@ -10,7 +10,7 @@
 #include "widgets/floor_stack/floor_stack_view.h"
 #include "widgets/map_editor/map_scene.h"
 #include "widgets/map_editor/map_view.h"
-#include "widgets/map_editor/robot_item.h"
+#include "widgets/map_editor/robot_layer_item.h"
 
 #include <QDateTime>
 #include <QInputDialog>
@@ -89,7 +89,7 @@ void MainWindow::updateRobots() {
         markers.push_back(std::move(marker));
     }
     if (m_scene)
-        m_scene->setRobots(markers);
+        m_scene->setRobots(std::move(markers));
     if (const auto followed = m_fleetDock->followed())
         centreOnRobot(*followed);
     // The 3D view redraws slowly on a software renderer: robots move there at 5 Hz, and only when shown.

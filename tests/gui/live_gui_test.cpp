@@ -7,7 +7,7 @@
 #include "io/live/link_client.h"
 #include "io/live/vda5050_order.h"
 #include "widgets/map_editor/map_scene.h"
-#include "widgets/map_editor/robot_item.h"
+#include "widgets/map_editor/robot_layer_item.h"
 
 #include <QSignalSpy>
 #include <QTableWidget>
@@ -65,10 +65,12 @@ TEST_F(LiveGuiTest, ARobotAppearsInTheFleetAndOnItsMap) {
     const Poi* waiting = window->document()->project().poiByName(QStringLiteral("Waiting Room"));
     robot->send(QStringLiteral("uagv/v2/sim/r1/state"),
                 encodeState(robotOn("waiting", waiting->pose.x, waiting->pose.y)));
-    ASSERT_TRUE(waitFor([&] { return window->mapScene()->robotItem(QStringLiteral("sim/r1")) != nullptr; }));
-    RobotItem* item = window->mapScene()->robotItem(QStringLiteral("sim/r1"));
-    EXPECT_EQ(item->pos(), window->mapScene()->toScene({waiting->pose.x, waiting->pose.y}));
-    EXPECT_EQ(item->look(), RobotLook::Normal);
+    ASSERT_TRUE(waitFor([&] { return window->mapScene()->robot(QStringLiteral("sim/r1")) != nullptr; }));
+    const RobotMarker* marker = window->mapScene()->robot(QStringLiteral("sim/r1"));
+    EXPECT_DOUBLE_EQ(marker->pose.x, waiting->pose.x);
+    EXPECT_DOUBLE_EQ(marker->pose.y, waiting->pose.y);
+    EXPECT_EQ(marker->look, RobotLook::Normal);
+    EXPECT_EQ(marker->label, QStringLiteral("r1"));
     QTableWidget* table = window->fleetDock()->table();
     ASSERT_EQ(table->rowCount(), 1);
     EXPECT_EQ(table->item(0, 0)->text(), QStringLiteral("sim/r1"));
@@ -87,10 +89,9 @@ TEST_F(LiveGuiTest, ARobotAppearsInTheFleetAndOnItsMap) {
 TEST_F(LiveGuiTest, ASilentRobotTurnsGrey) {
     window->liveSession()->fleet().setStaleAfterMs(300);
     robot->send(QStringLiteral("uagv/v2/sim/r1/state"), encodeState(robotOn("waiting", 1, 1)));
-    ASSERT_TRUE(waitFor([&] { return window->mapScene()->robotItem(QStringLiteral("sim/r1")) != nullptr; }));
+    ASSERT_TRUE(waitFor([&] { return window->mapScene()->robot(QStringLiteral("sim/r1")) != nullptr; }));
     EXPECT_TRUE(waitFor(
-        [&] { return window->mapScene()->robotItem(QStringLiteral("sim/r1"))->look() == RobotLook::Stale; },
-        3000));
+        [&] { return window->mapScene()->robot(QStringLiteral("sim/r1"))->look == RobotLook::Stale; }, 3000));
     EXPECT_TRUE(window->fleetDock()->table()->item(0, 1)->text().startsWith(QStringLiteral("stale")));
 }
 

@@ -5,7 +5,7 @@ add_library(waymark_map_editor STATIC
     map_scene.cpp
     map_view.cpp
     route_panel.cpp
-    robot_item.cpp
+    robot_layer_item.cpp
     selection_model.cpp
     topology_overlay_item.cpp
     tools/abstract_tool.cpp

@@ -2,7 +2,7 @@
 
 #include "annotation_item.h"
 #include "grid_layer_item.h"
-#include "robot_item.h"
+#include "robot_layer_item.h"
 #include "topology_overlay_item.h"
 
 #include "io/map_image_renderer.h"
@@ -44,6 +44,9 @@ MapScene::MapScene(Document* document, SelectionModel* selection, const QString&
     for (const SwitchingNode* node : m_document->project().switchingNodesOnMap(mapId))
         syncSwitchingNode(node->id);
     onSelectionChanged();
+
+    m_robots = new RobotLayerItem(m_toScene, m_originYaw, sceneRect());
+    addItem(m_robots);
 
     m_route = addPath(QPainterPath());
     QPen routePen(QColor(255, 120, 0, 220), 5.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
@@ -246,41 +249,16 @@ void MapScene::onSelectionChanged() {
         item->setHighlighted(m_selection->isSelected(item->ref()));
 }
 
-void MapScene::setRobots(const std::vector<RobotMarker>& robots) {
-    QSet<QString> seen;
-    for (const RobotMarker& marker : robots) {
-        seen.insert(marker.id);
-        RobotItems& items = m_robots[marker.id];
-        if (!items.body) {
-            items.body = new RobotItem(marker.id);
-            addItem(items.body);
-            items.trail = addPath(QPainterPath());
-            items.trail->setZValue(25);
-        }
-        items.body->setPos(toScene({marker.pose.x, marker.pose.y}));
-        items.body->setMarker(marker, toSceneHeading(marker.pose.theta));
-        QPainterPath path;
-        for (std::size_t i = 0; i < marker.trail.size(); ++i) {
-            const QPointF p = toScene(marker.trail[i]);
-            i == 0 ? path.moveTo(p) : path.lineTo(p);
-        }
-        QPen pen(robotColor(marker.look), 2.0);
-        pen.setCosmetic(true);
-        QColor faded = pen.color();
-        faded.setAlpha(140);
-        pen.setColor(faded);
-        items.trail->setPen(pen);
-        items.trail->setPath(path);
-    }
-    for (auto it = m_robots.begin(); it != m_robots.end();) {
-        if (seen.contains(it.key())) {
-            ++it;
-            continue;
-        }
-        delete it->body;
-        delete it->trail;
-        it = m_robots.erase(it);
-    }
+void MapScene::setRobots(std::vector<RobotMarker> robots) {
+    m_robots->setRobots(std::move(robots));
+}
+
+const RobotMarker* MapScene::robot(const QString& id) const {
+    return m_robots->robot(id);
+}
+
+std::size_t MapScene::robotCount() const {
+    return m_robots->robotCount();
 }
 
 } // namespace waymark

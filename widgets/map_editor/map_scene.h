@@ -17,7 +17,7 @@ namespace waymark {
 
 class AnnotationItem;
 class GridLayerItem;
-class RobotItem;
+class RobotLayerItem;
 struct RobotMarker;
 class TopologyOverlayItem;
 
@@ -69,10 +69,10 @@ public:
     bool hasRoute() const;
     QRectF routeBounds() const;
 
-    /// The live robots on this map (others are removed); items are updated in place by id.
-    void setRobots(const std::vector<RobotMarker>& robots);
-    RobotItem* robotItem(const QString& id) const { return m_robots.value(id).body; }
-    int robotCount() const { return int(m_robots.size()); }
+    /// The live robots on this map.
+    void setRobots(std::vector<RobotMarker> robots);
+    const RobotMarker* robot(const QString& id) const;
+    std::size_t robotCount() const;
     void setColorScheme(ColorScheme scheme);
 
 Q_SIGNALS:
@@ -98,11 +98,7 @@ private:
     TopologyOverlayItem* m_topology = nullptr;
     QGraphicsPathItem* m_route = nullptr;
     QHash<QString, AnnotationItem*> m_items;
-    struct RobotItems {
-        RobotItem* body = nullptr;
-        QGraphicsPathItem* trail = nullptr;
-    };
-    QHash<QString, RobotItems> m_robots;
+    RobotLayerItem* m_robots = nullptr;
 };
 
 } // namespace waymark

@@ -1,0 +1,123 @@
+#include "robot_layer_item.h"
+
+#include <QFont>
+#include <QPainter>
+#include <QStyleOptionGraphicsItem>
+
+#include <cmath>
+
+namespace waymark {
+
+QColor robotColor(RobotLook look) {
+    switch (look) {
+    case RobotLook::Normal:
+        return QColor(20, 140, 70);
+    case RobotLook::Stale:
+        return QColor(150, 150, 150);
+    case RobotLook::Lost:
+    case RobotLook::Offline:
+        return QColor(110, 110, 110);
+    case RobotLook::Fatal:
+        return QColor(220, 30, 30);
+    }
+    return Qt::black;
+}
+
+RobotLayerItem::RobotLayerItem(QTransform toScene, double originYaw, QRectF bounds, QGraphicsItem* parent)
+    : QGraphicsItem(parent)
+    , m_toScene(toScene)
+    , m_originYaw(originYaw)
+    , m_bounds(bounds) {
+    setZValue(30);
+    setAcceptedMouseButtons(Qt::NoButton);
+}
+
+void RobotLayerItem::setRobots(std::vector<RobotMarker> robots) {
+    m_robots = std::move(robots);
+    update();
+}
+
+const RobotMarker* RobotLayerItem::robot(const QString& id) const {
+    for (const RobotMarker& r : m_robots)
+        if (r.id == id)
+            return &r;
+    return nullptr;
+}
+
+void RobotLayerItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget*) {
+    if (m_robots.empty())
+        return;
+    const QTransform toDevice = m_toScene * painter->worldTransform();
+    const QRectF view = painter->worldTransform().mapRect(option->exposedRect).adjusted(-40, -40, 40, 40);
+    const bool crowded = m_robots.size() > std::size_t(kMaxLabelledRobots);
+    painter->save();
+    painter->resetTransform();
+    painter->setRenderHint(QPainter::Antialiasing, !crowded);
+
+    // Trails first, under every body: at most the last kMaxTrailPoints points each, a quarter of that in
+    // a crowd (where a long trail is only clutter).
+    const std::size_t trailPoints = crowded ? kMaxTrailPoints / 4 : kMaxTrailPoints;
+    for (const RobotMarker& r : m_robots) {
+        if (r.trail.size() < 2)
+            continue;
+        QColor c = robotColor(r.look);
+        c.setAlpha(130);
+        // A crowd gets one-pixel trails: the raster engine draws those without stroking.
+        painter->setPen(QPen(c, crowded ? 1.0 : 2.0));
+        QPolygonF line;
+        line.reserve(int(std::min(r.trail.size(), trailPoints)));
+        for (std::size_t i = r.trail.size() > trailPoints ? r.trail.size() - trailPoints : 0;
+             i < r.trail.size(); ++i)
+            line << toDevice.map(QPointF(r.trail[i].x, r.trail[i].y));
+        if (line.boundingRect().intersects(view))
+            painter->drawPolyline(line);
+    }
+
+    // Bodies: a round body with a pointed nose, the shape of a small AMR from above.
+    QFont font(QStringLiteral("DejaVu Sans"));
+    font.setPixelSize(11);
+    font.setBold(true);
+    painter->setFont(font);
+    // A circle as a polygon: cheaper than an ellipse's curves, a thousand times per frame.
+    static const QPolygonF circle = [] {
+        QPolygonF p;
+        for (int i = 0; i < 16; ++i)
+            p << QPointF(10 * std::cos(i * std::numbers::pi / 8), 10 * std::sin(i * std::numbers::pi / 8));
+        return p;
+    }();
+    int labelled = 0;
+    for (const RobotMarker& r : m_robots) {
+        const QPointF at = toDevice.map(QPointF(r.pose.x, r.pose.y));
+        if (!view.contains(at))
+            continue;
+        const double heading = r.pose.theta - m_originYaw;          // counter-clockwise on screen
+        const double c = std::cos(heading), s = -std::sin(heading); // screen y points down
+        const auto rotate = [&](double x, double y) { return at + QPointF(c * x - s * y, s * x + c * y); };
+        const QColor colour = robotColor(r.look);
+        painter->setPen(QPen(Qt::white, 1.5));
+        painter->setBrush(colour);
+        painter->drawPolygon(circle.translated(at));
+        painter->drawPolygon(QPolygonF{rotate(17, 0), rotate(6, -6), rotate(6, 6)});
+        if (r.look == RobotLook::Stale || r.look == RobotLook::Lost || r.look == RobotLook::Offline) {
+            painter->setPen(QPen(colour, 1.5, Qt::DashLine));
+            painter->setBrush(Qt::NoBrush);
+            painter->drawEllipse(at, 15, 15);
+        }
+        if (crowded && ++labelled > kMaxLabelledRobots)
+            continue;
+        auto label = m_labels.find(r.id);
+        if (label == m_labels.end() || label->text() != r.label) {
+            label = m_labels.insert(r.id, QStaticText(r.label));
+            label->prepare(QTransform(), font);
+        }
+        const QRectF box(at + QPointF(16, 6), label->size() + QSizeF(6, 2));
+        painter->setPen(Qt::NoPen);
+        painter->setBrush(QColor(255, 255, 255, 215));
+        painter->drawRoundedRect(box, 3, 3);
+        painter->setPen(colour.darker(130));
+        painter->drawStaticText(box.topLeft() + QPointF(3, 1), *label);
+    }
+    painter->restore();
+}
+
+} // namespace waymark
