@@ -32,6 +32,8 @@ namespace waymark {
 namespace {
 const QString kProjectFilter = QStringLiteral("Waymark projects (*.waymark)");
 const QString kMapFilter = QStringLiteral("ROS maps (*.yaml *.yml)");
+// Bumped when the set of docks changes: a layout saved by an older build is then not restored.
+constexpr int kWindowStateVersion = 2;
 } // namespace
 
 MainWindow::MainWindow(QWidget* parent)
@@ -79,7 +81,7 @@ MainWindow::MainWindow(QWidget* parent)
     resize(1400, 900);
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray(), kWindowStateVersion);
     newProject();
 }
 
@@ -481,7 +483,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     m_autosaver->discard();
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
-    settings.setValue(QStringLiteral("window/state"), saveState());
+    settings.setValue(QStringLiteral("window/state"), saveState(kWindowStateVersion));
     event->accept();
 }
 

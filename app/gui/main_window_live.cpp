@@ -50,6 +50,7 @@ void MainWindow::createLiveDocks() {
     addDockWidget(Qt::BottomDockWidgetArea, m_connectionsDock);
     tabifyDockWidget(m_fleetDock, m_connectionsDock);
     m_fleetDock->raise();
+    resizeDocks({m_fleetDock}, {190}, Qt::Vertical);
     connect(m_live, &LiveSession::fleetUpdated, this, &MainWindow::updateRobots);
     connect(m_fleetDock, &FleetDock::robotActivated, this, &MainWindow::centreOnRobot);
     connect(m_fleetDock, &FleetDock::sendToPoiRequested, this, &MainWindow::askWhereToSend);
