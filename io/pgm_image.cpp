@@ -10,8 +10,9 @@ namespace waymark {
 
 namespace {
 
-// Small enough to stay in the L2 cache between read() and the row sink, large enough for few syscalls.
-constexpr qint64 kChunkBytes = qint64(256) << 10;
+// Small enough to stay in the L1/L2 cache between read() and the row sink, and below malloc's mmap
+// threshold (fresh pages fault on every load), large enough for few syscalls.
+constexpr qint64 kChunkBytes = qint64(64) << 10;
 
 /// Buffered byte reader over a file that knows its offset and line, for headers and ASCII rasters.
 class ByteReader {
