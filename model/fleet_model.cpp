@@ -68,13 +68,23 @@ void FleetModel::addTrail(RobotStatus& robot, const AgvPosition& p) {
 }
 
 void FleetModel::apply(const ConnectionReport& report) {
-    std::lock_guard lock(m_mutex);
-    RobotStatus& r = entry(report.header.robot);
-    r.connection = report.state;
-    touched(r);
+    {
+        std::lock_guard lock(m_mutex);
+        RobotStatus& r = entry(report.header.robot);
+        r.connection = report.state;
+        touched(r);
+    }
+    if (m_observer)
+        m_observer(ReportKind::Connection, report.header);
 }
 
 void FleetModel::apply(const StateReport& report) {
+    storeState(report);
+    if (m_observer)
+        m_observer(ReportKind::State, report.header);
+}
+
+void FleetModel::storeState(const StateReport& report) {
     std::lock_guard lock(m_mutex);
     RobotStatus& r = entry(report.header.robot);
     // A state message from a robot means it is online, even if its connection message was lost.
@@ -102,15 +112,19 @@ void FleetModel::apply(const StateReport& report) {
 }
 
 void FleetModel::apply(const VisualizationReport& report) {
-    std::lock_guard lock(m_mutex);
-    RobotStatus& r = entry(report.header.robot);
-    if (report.position) {
-        r.position = report.position;
-        addTrail(r, *report.position);
+    {
+        std::lock_guard lock(m_mutex);
+        RobotStatus& r = entry(report.header.robot);
+        if (report.position) {
+            r.position = report.position;
+            addTrail(r, *report.position);
+        }
+        if (report.velocity)
+            r.velocity = report.velocity;
+        touched(r);
     }
-    if (report.velocity)
-        r.velocity = report.velocity;
-    touched(r);
+    if (m_observer)
+        m_observer(ReportKind::Visualization, report.header);
 }
 
 void FleetModel::countRejected() {

@@ -98,10 +98,17 @@ public:
     /// Clears the dirty mark; the next apply emits dataArrived again.
     void markSeen() { m_dirty.store(false); }
 
+    enum class ReportKind { Connection, State, Visualization };
+    using AppliedObserver = std::function<void(ReportKind, const MessageHeader&)>;
+    /// Instrumentation (the live-link benchmark measures receive-to-model latency with it): called on the
+    /// applying thread right after each message is in the model. Set it before messages flow.
+    void setAppliedObserver(AppliedObserver observer) { m_observer = std::move(observer); }
+
 Q_SIGNALS:
     void dataArrived();
 
 private:
+    void storeState(const StateReport& report);
     RobotStatus& entry(const RobotKey& key);
     void touched(RobotStatus& robot);
     void addTrail(RobotStatus& robot, const AgvPosition& position);
@@ -116,6 +123,7 @@ private:
     qint64 m_staleAfterMs = 2000;
     qint64 m_lostAfterMs = 10000;
     std::atomic<bool> m_dirty{false};
+    AppliedObserver m_observer;
 };
 
 } // namespace waymark

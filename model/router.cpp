@@ -110,6 +110,13 @@ Result<Route> Router::route(const QString& fromPoiId, const QString& toPoiId, We
     for (const auto& [node, id] : {std::pair{start, fromPoiId}, std::pair{goal, toPoiId}})
         if (node < 0 || m_topology.nodes[std::size_t(node)].kind != TopologyNode::Kind::Poi)
             return Error{{}, {}, QStringLiteral("there is no POI “%1” in the topology").arg(id), {}};
+    return route(start, goal, departure);
+}
+
+Result<Route> Router::route(int start, int goal, WeekTime departure) const {
+    const int n = int(m_topology.nodes.size());
+    if (start < 0 || goal < 0 || start >= n || goal >= n)
+        return Error{{}, {}, QStringLiteral("no such node in the topology"), {}};
     departure = wrapWeekTime(departure);
 
     ++m_query;

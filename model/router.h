@@ -62,6 +62,9 @@ public:
 
     /// The fastest route between two POIs leaving at `departure`, or why there is none.
     Result<Route> route(const QString& fromPoiId, const QString& toPoiId, WeekTime departure) const;
+    /// The same between two nodes (indices into the topology's nodes), for a robot that stands at a
+    /// switching node. A POI other than the two ends is never passed through.
+    Result<Route> route(int startNode, int goalNode, WeekTime departure) const;
 
     /// Nodes taken from the open list by the last query.
     std::size_t lastExpansions() const { return m_expansions; }

@@ -1,5 +1,6 @@
-# Simulators that produce test data no licence lets us ship: barometric pressure logs of a robot riding
-# between floors (waymark-pressure-sim). The fleet simulator will live here too.
+# Simulators that produce data no licence lets us ship, or fleets nobody has at hand: barometric pressure
+# logs of a robot riding between floors (waymark-pressure-sim), and a fleet of robots speaking VDA 5050
+# over MQTT or the embedded socket link (waymark-sim).
 add_library(waymark_sim STATIC pressure_simulator.cpp)
 target_link_libraries(waymark_sim PUBLIC waymark_model)
 waymark_defaults(waymark_sim)
@@ -7,3 +8,19 @@ waymark_defaults(waymark_sim)
 add_executable(waymark-pressure-sim pressure_sim_main.cpp)
 target_link_libraries(waymark-pressure-sim PRIVATE waymark_sim waymark_io)
 waymark_defaults(waymark-pressure-sim)
+
+add_library(waymark_fleet_sim STATIC
+    fleet_simulator.cpp
+    sim_plan.cpp
+    sim_robot.cpp
+    sim_runner.cpp
+    sim_transport.cpp
+    sim_world.cpp
+    vda5050_writer.cpp
+)
+target_link_libraries(waymark_fleet_sim PUBLIC waymark_io waymark_model Qt6::Core Qt6::WebSockets)
+waymark_defaults(waymark_fleet_sim)
+
+add_executable(waymark-sim fleet_sim_main.cpp)
+target_link_libraries(waymark-sim PRIVATE waymark_fleet_sim)
+waymark_defaults(waymark-sim)

@@ -48,6 +48,7 @@ void LinkClient::open() {
 void LinkClient::close() {
     m_wanted = false;
     m_retry->stop();
+    m_socket->flush();
     m_socket->close();
 }
 
@@ -61,6 +62,12 @@ bool LinkClient::send(const QString& topic, const QJsonObject& message) {
     const QJsonObject frame{{QStringLiteral("topic"), topic}, {QStringLiteral("message"), message}};
     return m_socket->sendTextMessage(QString::fromUtf8(QJsonDocument(frame).toJson(QJsonDocument::Compact))) >
            0;
+}
+
+bool LinkClient::sendFrame(const QByteArray& frame) {
+    if (!isConnected())
+        return false;
+    return m_socket->sendTextMessage(QString::fromUtf8(frame)) > 0;
 }
 
 void LinkClient::scheduleReconnect() {

@@ -20,10 +20,13 @@ public:
     ~LinkClient() override;
 
     void open();
+    /// Sends what is queued, then closes (no reconnect).
     void close();
     bool isConnected() const;
     /// Drops the frame (returns false) when not connected: robots publish fresh data, not backlogs.
     bool send(const QString& topic, const QJsonObject& message);
+    /// The same for a frame its sender serialised itself (compact JSON {"topic": ..., "message": ...}).
+    bool sendFrame(const QByteArray& frame);
 
 Q_SIGNALS:
     void connected();

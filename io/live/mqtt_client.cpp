@@ -5,6 +5,7 @@
 
 #include <mosquitto.h>
 
+#include <algorithm>
 #include <chrono>
 #include <mutex>
 
@@ -32,6 +33,7 @@ MqttClient::MqttClient(MqttSettings settings, LinkStatus& status)
         mosquitto_connect_callback_set(m_mosq, &MqttClient::onConnect);
         mosquitto_disconnect_callback_set(m_mosq, &MqttClient::onDisconnect);
         mosquitto_message_callback_set(m_mosq, &MqttClient::onMessage);
+        mosquitto_publish_callback_set(m_mosq, &MqttClient::onPublish);
     }
 }
 
@@ -67,8 +69,12 @@ Status MqttClient::start() {
     }
     if (m_settings.host.isEmpty() || m_settings.port <= 0 || m_settings.port > 65535)
         return Error{endpoint(m_settings), {}, QStringLiteral("invalid broker address"), {}};
+    // 0 here means no maximum (libmosquitto keeps 65535 then), as for mosquitto_max_inflight_messages_set.
+    mosquitto_int_option(m_mosq, MOSQ_OPT_SEND_MAXIMUM, std::clamp(m_settings.maxInflight, 0, 65535));
     m_status.setState(LinkStatus::State::Connecting, endpoint(m_settings));
     m_running = true;
+    m_stopping = false;
+    m_finished = false;
     m_thread = std::thread([this] { run(); });
     return std::nullopt;
 }
@@ -78,10 +84,10 @@ void MqttClient::run() {
     int backoffMs = m_settings.reconnectMinS * 1000;
     bool everConnected = false;
     auto pause = [this](int ms) {
-        for (int waited = 0; m_running && waited < ms; waited += 50)
+        for (int waited = 0; m_running && !m_stopping && waited < ms; waited += 50)
             std::this_thread::sleep_for(std::chrono::milliseconds(50));
     };
-    while (m_running) {
+    while (m_running && !m_stopping) {
         const int rc = everConnected ? mosquitto_reconnect(m_mosq)
                                      : mosquitto_connect(m_mosq, host.constData(), m_settings.port,
                                                          m_settings.keepAliveS);
@@ -95,26 +101,35 @@ void MqttClient::run() {
             continue;
         }
         everConnected = true;
-        // Serve the connection until it breaks (the connect callback renews subscriptions).
+        // Serve the connection until it breaks, or until stop()'s DISCONNECT is out (the connect callback
+        // renews subscriptions).
         int loop = MOSQ_ERR_SUCCESS;
         while (m_running && loop == MOSQ_ERR_SUCCESS)
             loop = mosquitto_loop(m_mosq, 100, 1);
         if (m_connected)
             backoffMs = m_settings.reconnectMinS * 1000; // it had worked: start the back-off again
         m_connected = false;
-        if (m_running) {
+        if (m_running && !m_stopping) {
             m_status.setState(LinkStatus::State::Reconnecting,
                               QStringLiteral("%1: connection lost").arg(endpoint(m_settings)));
             pause(backoffMs);
         }
     }
+    m_finished = true;
 }
 
 void MqttClient::stop() {
     if (!m_mosq || !m_running)
         return;
-    m_running = false;
+    // The DISCONNECT goes out once what was published is acknowledged; then the network thread's loop
+    // ends. A connection that cannot drain in time is cut.
+    if (m_connected)
+        flush(2000);
+    m_stopping = true;
     mosquitto_disconnect(m_mosq);
+    for (int waited = 0; !m_finished && waited < 2000; waited += 10)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    m_running = false;
     if (m_thread.joinable())
         m_thread.join();
     m_connected = false;
@@ -133,8 +148,45 @@ void MqttClient::subscribe(const QString& filter, int qos) {
 bool MqttClient::publish(const QString& topic, const QByteArray& payload, int qos, bool retain) {
     if (!m_mosq)
         return false;
-    return mosquitto_publish(m_mosq, nullptr, topic.toUtf8().constData(), int(payload.size()),
-                             payload.constData(), qos, retain) == MOSQ_ERR_SUCCESS;
+    int mid = 0;
+    if (mosquitto_publish(m_mosq, &mid, topic.toUtf8().constData(), int(payload.size()), payload.constData(),
+                          qos, retain) != MOSQ_ERR_SUCCESS)
+        return false;
+    if (qos > 0) {
+        std::lock_guard lock(m_ackMutex);
+        if (!m_doneEarly.erase(mid))
+            m_unacknowledged.insert(mid);
+    }
+    return true;
+}
+
+bool MqttClient::flush(int timeoutMs) {
+    for (int waited = 0;; waited += 5) {
+        {
+            std::lock_guard lock(m_ackMutex);
+            if (m_unacknowledged.empty())
+                return true;
+        }
+        if (waited >= timeoutMs || !m_connected)
+            return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+}
+
+void MqttClient::onPublish(mosquitto*, void* self, int mid) {
+    // Called for QoS 0 messages once written, for QoS 1 ones once acknowledged. An id publish() has not
+    // noted yet is kept a while; ids come round again only after 65535 messages.
+    constexpr std::size_t kKeepDone = 4096;
+    auto* client = static_cast<MqttClient*>(self);
+    std::lock_guard lock(client->m_ackMutex);
+    if (client->m_unacknowledged.erase(mid))
+        return;
+    if (client->m_doneEarly.insert(mid).second)
+        client->m_doneEarlyOrder.push_back(mid);
+    while (client->m_doneEarlyOrder.size() > kKeepDone) {
+        client->m_doneEarly.erase(client->m_doneEarlyOrder.front());
+        client->m_doneEarlyOrder.pop_front();
+    }
 }
 
 void MqttClient::onConnect(mosquitto* mosq, void* self, int rc) {
@@ -149,10 +201,14 @@ void MqttClient::onConnect(mosquitto* mosq, void* self, int rc) {
         return;
     }
     client->m_connected = true;
-    std::lock_guard lock(client->m_mutex);
-    for (const auto& [filter, qos] : client->m_subscriptions)
-        mosquitto_subscribe(mosq, nullptr, filter.toUtf8().constData(), qos);
+    {
+        std::lock_guard lock(client->m_mutex);
+        for (const auto& [filter, qos] : client->m_subscriptions)
+            mosquitto_subscribe(mosq, nullptr, filter.toUtf8().constData(), qos);
+    }
     client->m_status.setState(LinkStatus::State::Connected, endpoint(client->m_settings));
+    if (client->m_connectHandler)
+        client->m_connectHandler();
 }
 
 void MqttClient::onDisconnect(mosquitto*, void* self, int rc) {
