@@ -66,6 +66,9 @@ std::optional<double> number(const QCommandLineParser& parser, const QCommandLin
 } // namespace
 
 int main(int argc, char** argv) {
+    // From the start: a stop asked for while the project loads ends the run as soon as it begins.
+    std::signal(SIGINT, onStopSignal);
+    std::signal(SIGTERM, onStopSignal);
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("waymark-sim"));
     QCoreApplication::setApplicationVersion(QStringLiteral(WAYMARK_VERSION));
@@ -270,8 +273,6 @@ int main(int argc, char** argv) {
     QObject::connect(&runner, &SimRunner::problem, [](const QString& text) { say(text); });
     QObject::connect(&runner, &SimRunner::finished, &app, &QCoreApplication::quit, Qt::QueuedConnection);
 
-    std::signal(SIGINT, onStopSignal);
-    std::signal(SIGTERM, onStopSignal);
     QTimer signalPoll;
     QObject::connect(&signalPoll, &QTimer::timeout, [&] {
         if (g_stopRequested)

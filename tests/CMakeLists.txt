@@ -118,6 +118,19 @@ add_dependencies(waymark_floors_cli_tests waymark waymark-pressure-sim)
 target_compile_definitions(waymark_floors_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:waymark>"
                                                             WAYMARK_PRESSURE_SIM="$<TARGET_FILE:waymark-pressure-sim>")
 
+# The fleet simulator (issue 7): in process on the demo hospital, and waymark-sim end to end through a
+# real Mosquitto broker and the embedded socket link into the fleet model.
+waymark_test(waymark_fleet_sim_tests
+    SOURCES sim/sim_test_support.cpp sim/vda5050_writer_test.cpp sim/fleet_simulator_test.cpp
+            sim/sim_schema_test.cpp
+    LIBS waymark_fleet_sim)
+waymark_test(waymark_fleet_sim_cli_tests
+    SOURCES sim/sim_test_support.cpp sim/fleet_sim_cli_test.cpp
+    LIBS waymark_fleet_sim)
+add_dependencies(waymark_fleet_sim_cli_tests waymark waymark-sim)
+target_compile_definitions(waymark_fleet_sim_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:waymark>"
+                                                               WAYMARK_SIM="$<TARGET_FILE:waymark-sim>")
+
 # Qt 5 must stay out of the process (VTK's and OpenCV's Debian packages pull it in as dependencies).
 foreach(target waymark waymark_floor_stack_tests)
     add_test(NAME no_qt5_in_${target}
