@@ -35,3 +35,11 @@ add_executable(waymark_topology_update_bench topology_update_bench.cpp)
 target_link_libraries(waymark_topology_update_bench PRIVATE waymark_io benchmark::benchmark)
 target_compile_definitions(waymark_topology_update_bench PRIVATE WAYMARK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 waymark_defaults(waymark_topology_update_bench)
+
+# Issue #7: 1000 simulated robots through a real Mosquitto broker into the fleet model, next to
+# mosquitto_sub (the broker helper comes from the test support library).
+if(TARGET waymark_test_support)
+    add_executable(waymark_live_link_bench live_link_bench.cpp)
+    target_link_libraries(waymark_live_link_bench PRIVATE waymark_fleet_sim waymark_test_support benchmark::benchmark)
+    waymark_defaults(waymark_live_link_bench)
+endif()

@@ -60,6 +60,8 @@ Status SimRunner::setRecording(const QString& path) {
 }
 
 void SimRunner::deliver(const SimMessage& message) {
+    if (m_observer)
+        m_observer(message);
     const bool handedOn = m_transport && m_transport->publish(message);
     ++(handedOn ? m_handedOn : m_notHandedOn);
     if (m_recording.isOpen()) {
@@ -74,8 +76,6 @@ void SimRunner::deliver(const SimMessage& message) {
         line += "}\n";
         m_recording.write(line);
     }
-    if (m_observer)
-        m_observer(message, handedOn);
 }
 
 Status SimRunner::start() {

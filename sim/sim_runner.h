@@ -29,10 +29,9 @@ public:
     void setTransport(std::unique_ptr<SimTransport> transport);
     /// Also writes every message the robots send as a JSON line {"t_ms": simulated ms, "topic", "message"}.
     Status setRecording(const QString& path);
-    /// Called for every message with whether the transport took it (instrumentation, tests).
-    void setObserver(std::function<void(const SimMessage&, bool handedOn)> observer) {
-        m_observer = std::move(observer);
-    }
+    /// Called for every message just before the transport gets it (instrumentation: the benchmark
+    /// notes when each was sent).
+    void setObserver(std::function<void(const SimMessage&)> observer) { m_observer = std::move(observer); }
 
     /// Starts the transport and the clock. Without a transport the robots announce themselves at once.
     Status start();
@@ -55,7 +54,7 @@ private:
 
     FleetSimulator& m_simulator;
     std::unique_ptr<SimTransport> m_transport;
-    std::function<void(const SimMessage&, bool)> m_observer;
+    std::function<void(const SimMessage&)> m_observer;
     QFile m_recording;
     QTimer m_timer;
     QElapsedTimer m_wall;

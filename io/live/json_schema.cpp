@@ -4,14 +4,19 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 
+#include <algorithm>
 #include <cmath>
 
 namespace waymark {
 
 namespace {
 
-QString child(const QString& path, const QString& key) {
-    return path.isEmpty() ? key : path + QLatin1Char('.') + key;
+/// `inner` (a path relative to a child) as a path relative to its parent, reached by `step`: "errors[2]"
+/// then ".errorLevel" makes "errors[2].errorLevel".
+QString prefixed(const QString& step, const QString& inner) {
+    if (inner.isEmpty())
+        return step;
+    return inner.startsWith(QLatin1Char('[')) ? step + inner : step + QLatin1Char('.') + inner;
 }
 
 bool hasType(const QJsonValue& v, const QString& type) {
@@ -54,6 +59,19 @@ QString describe(const QJsonValue& v) {
 
 } // namespace
 
+struct JsonSchema::Node {
+    QJsonValue type; ///< as written: a string, a list of them, or undefined
+    QStringList types;
+    bool hasEnum = false;
+    QJsonArray enumValues;
+    std::optional<double> minimum;
+    std::optional<double> maximum;
+    bool dateTime = false;
+    QStringList required;
+    QHash<QString, int> properties;
+    int items = -1;
+};
+
 Result<JsonSchema> JsonSchema::parse(const QByteArray& text, const QString& name) {
     QJsonParseError error;
     const QJsonDocument doc = QJsonDocument::fromJson(text, &error);
@@ -61,84 +79,114 @@ Result<JsonSchema> JsonSchema::parse(const QByteArray& text, const QString& name
         return Error{name, {}, QStringLiteral("not a JSON schema: %1").arg(error.errorString()), {}};
     JsonSchema schema;
     schema.m_root = doc.object();
+    schema.m_nodes = std::make_shared<std::vector<Node>>();
+    QHash<QString, int> refs;
+    schema.compile(schema.m_root, refs);
     return schema;
 }
 
-std::optional<SchemaViolation> JsonSchema::validate(const QJsonValue& value) const {
-    return check(m_root, value, {});
-}
-
-QJsonObject JsonSchema::resolve(const QJsonObject& schema) const {
-    // Only local references are used: "#/definitions/name".
+int JsonSchema::compile(const QJsonObject& schema, QHash<QString, int>& refs) {
+    // Only local references are used: "#/definitions/name". A reference stands for its target alone, and
+    // the target's own $ref is not followed again.
     const QString ref = schema.value(QStringLiteral("$ref")).toString();
     if (ref.isEmpty() || !ref.startsWith(QStringLiteral("#/")))
-        return schema;
+        return compileResolved(schema, refs);
+    if (const auto it = refs.constFind(ref); it != refs.constEnd())
+        return *it;
     QJsonValue target = m_root;
     for (const QString& part : ref.mid(2).split(QLatin1Char('/')))
         target = target.toObject().value(part);
-    return target.toObject();
+    return compileResolved(target.toObject(), refs, ref);
 }
 
-std::optional<SchemaViolation> JsonSchema::check(const QJsonObject& rawSchema, const QJsonValue& value,
-                                                 const QString& path) const {
-    const QJsonObject schema = resolve(rawSchema);
-    const QJsonValue type = schema.value(QStringLiteral("type"));
-    if (type.isString() && !hasType(value, type.toString()))
-        return SchemaViolation{path,
-                               QStringLiteral("expected %1, found %2").arg(type.toString(), describe(value))};
-    if (type.isArray()) {
-        bool any = false;
-        for (const QJsonValue& t : type.toArray())
-            any = any || hasType(value, t.toString());
-        if (!any)
-            return SchemaViolation{
-                path,
-                QStringLiteral("expected one of %1, found %2")
-                    .arg(QString::fromUtf8(QJsonDocument(type.toArray()).toJson(QJsonDocument::Compact)),
-                         describe(value))};
-    }
-    if (const QJsonValue allowed = schema.value(QStringLiteral("enum"));
-        allowed.isArray() && !allowed.toArray().contains(value)) {
+int JsonSchema::compileResolved(const QJsonObject& schema, QHash<QString, int>& refs, const QString& ref) {
+    const int index = int(m_nodes->size());
+    m_nodes->emplace_back();
+    if (!ref.isEmpty())
+        refs.insert(ref, index); // before the children: a definition may refer to itself
+    Node n;
+    n.type = schema.value(QStringLiteral("type"));
+    if (n.type.isString())
+        n.types << n.type.toString();
+    for (const QJsonValue& t : n.type.toArray())
+        n.types << t.toString();
+    const QJsonValue allowed = schema.value(QStringLiteral("enum"));
+    n.hasEnum = allowed.isArray();
+    n.enumValues = allowed.toArray();
+    if (const QJsonValue min = schema.value(QStringLiteral("minimum")); min.isDouble())
+        n.minimum = min.toDouble();
+    if (const QJsonValue max = schema.value(QStringLiteral("maximum")); max.isDouble())
+        n.maximum = max.toDouble();
+    n.dateTime = schema.value(QStringLiteral("format")).toString() == QLatin1String("date-time");
+    for (const QJsonValue& key : schema.value(QStringLiteral("required")).toArray())
+        n.required << key.toString();
+    const QJsonObject properties = schema.value(QStringLiteral("properties")).toObject();
+    for (auto it = properties.begin(); it != properties.end(); ++it)
+        if (it.value().isObject())
+            n.properties.insert(it.key(), compile(it.value().toObject(), refs));
+    if (const QJsonValue items = schema.value(QStringLiteral("items")); items.isObject())
+        n.items = compile(items.toObject(), refs);
+    (*m_nodes)[std::size_t(index)] = std::move(n);
+    return index;
+}
+
+std::optional<SchemaViolation> JsonSchema::validate(const QJsonValue& value) const {
+    if (!m_nodes || m_nodes->empty())
+        return std::nullopt;
+    return check(0, value);
+}
+
+std::optional<SchemaViolation> JsonSchema::check(int index, const QJsonValue& value) const {
+    const Node& n = (*m_nodes)[std::size_t(index)];
+    if (n.type.isString() && !hasType(value, n.types.front()))
+        return SchemaViolation{{},
+                               QStringLiteral("expected %1, found %2").arg(n.types.front(), describe(value))};
+    if (n.type.isArray() &&
+        std::none_of(n.types.begin(), n.types.end(), [&](const QString& t) { return hasType(value, t); }))
+        return SchemaViolation{
+            {},
+            QStringLiteral("expected one of %1, found %2")
+                .arg(QString::fromUtf8(QJsonDocument(n.type.toArray()).toJson(QJsonDocument::Compact)),
+                     describe(value))};
+    if (n.hasEnum && !n.enumValues.contains(value)) {
         QStringList names;
-        for (const QJsonValue& a : allowed.toArray())
+        for (const QJsonValue& a : n.enumValues)
             names << a.toString();
         return SchemaViolation{
-            path,
-            QStringLiteral("%1 is not one of %2").arg(describe(value), names.join(QStringLiteral(", ")))};
+            {}, QStringLiteral("%1 is not one of %2").arg(describe(value), names.join(QStringLiteral(", ")))};
     }
     if (value.isDouble()) {
         const double d = value.toDouble();
-        if (const QJsonValue min = schema.value(QStringLiteral("minimum"));
-            min.isDouble() && d < min.toDouble())
-            return SchemaViolation{path,
-                                   QStringLiteral("%1 is below the minimum %2").arg(d).arg(min.toDouble())};
-        if (const QJsonValue max = schema.value(QStringLiteral("maximum"));
-            max.isDouble() && d > max.toDouble())
-            return SchemaViolation{path,
-                                   QStringLiteral("%1 is above the maximum %2").arg(d).arg(max.toDouble())};
+        if (n.minimum && d < *n.minimum)
+            return SchemaViolation{{}, QStringLiteral("%1 is below the minimum %2").arg(d).arg(*n.minimum)};
+        if (n.maximum && d > *n.maximum)
+            return SchemaViolation{{}, QStringLiteral("%1 is above the maximum %2").arg(d).arg(*n.maximum)};
     }
-    if (value.isString() && schema.value(QStringLiteral("format")).toString() == QLatin1String("date-time") &&
+    if (n.dateTime && value.isString() &&
         !QDateTime::fromString(value.toString(), Qt::ISODateWithMs).isValid())
-        return SchemaViolation{path,
+        return SchemaViolation{{},
                                QStringLiteral("%1 is not an ISO 8601 date and time").arg(describe(value))};
     if (value.isObject()) {
         const QJsonObject object = value.toObject();
-        for (const QJsonValue& key : schema.value(QStringLiteral("required")).toArray())
-            if (!object.contains(key.toString()))
-                return SchemaViolation{child(path, key.toString()), QStringLiteral("missing (required)")};
-        const QJsonObject properties = schema.value(QStringLiteral("properties")).toObject();
-        for (auto it = object.begin(); it != object.end(); ++it)
-            if (const QJsonValue sub = properties.value(it.key()); sub.isObject())
-                if (auto v = check(sub.toObject(), it.value(), child(path, it.key())))
-                    return v;
+        for (const QString& key : n.required)
+            if (!object.contains(key))
+                return SchemaViolation{key, QStringLiteral("missing (required)")};
+        if (!n.properties.isEmpty())
+            for (auto it = object.begin(); it != object.end(); ++it)
+                if (const auto sub = n.properties.constFind(it.key()); sub != n.properties.constEnd())
+                    if (auto v = check(*sub, it.value())) {
+                        v->path = prefixed(it.key(), v->path);
+                        return v;
+                    }
     }
-    if (value.isArray())
-        if (const QJsonValue items = schema.value(QStringLiteral("items")); items.isObject()) {
-            const QJsonArray array = value.toArray();
-            for (int i = 0; i < array.size(); ++i)
-                if (auto v = check(items.toObject(), array.at(i), QStringLiteral("%1[%2]").arg(path).arg(i)))
-                    return v;
-        }
+    if (value.isArray() && n.items >= 0) {
+        const QJsonArray array = value.toArray();
+        for (int i = 0; i < array.size(); ++i)
+            if (auto v = check(n.items, array.at(i))) {
+                v->path = prefixed(QStringLiteral("[%1]").arg(i), v->path);
+                return v;
+            }
+    }
     return std::nullopt;
 }
 

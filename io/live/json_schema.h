@@ -6,7 +6,11 @@
 #include <QJsonValue>
 #include <QString>
 
+#include <QHash>
+
+#include <memory>
 #include <optional>
+#include <vector>
 
 namespace waymark {
 
@@ -20,6 +24,8 @@ struct SchemaViolation {
 /// A validator for the part of JSON Schema (draft 2020-12) the VDA 5050 schemas use: type (incl. lists
 /// of types), properties, required, items, enum, minimum, maximum, format date-time, and $ref into
 /// the schema's own definitions. Unknown extra properties are allowed, as the schemas allow them.
+/// The schema is compiled once into a tree of nodes ($refs resolved), so that validating a message
+/// looks nothing up by name but the message's own keys: thousands of messages a second pass through it.
 class JsonSchema {
 public:
     static Result<JsonSchema> parse(const QByteArray& text, const QString& name);
@@ -28,11 +34,14 @@ public:
     std::optional<SchemaViolation> validate(const QJsonValue& value) const;
 
 private:
-    std::optional<SchemaViolation> check(const QJsonObject& schema, const QJsonValue& value,
-                                         const QString& path) const;
-    QJsonObject resolve(const QJsonObject& schema) const;
+    struct Node;
+    int compile(const QJsonObject& schema, QHash<QString, int>& refs);
+    int compileResolved(const QJsonObject& schema, QHash<QString, int>& refs, const QString& ref = {});
+    /// The violation's path is relative to `value` (built on the way back up, only for a violation).
+    std::optional<SchemaViolation> check(int node, const QJsonValue& value) const;
 
     QJsonObject m_root;
+    std::shared_ptr<std::vector<Node>> m_nodes;
 };
 
 } // namespace waymark

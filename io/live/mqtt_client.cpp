@@ -71,6 +71,7 @@ Status MqttClient::start() {
         return Error{endpoint(m_settings), {}, QStringLiteral("invalid broker address"), {}};
     // 0 here means no maximum (libmosquitto keeps 65535 then), as for mosquitto_max_inflight_messages_set.
     mosquitto_int_option(m_mosq, MOSQ_OPT_SEND_MAXIMUM, std::clamp(m_settings.maxInflight, 0, 65535));
+    mosquitto_int_option(m_mosq, MOSQ_OPT_TCP_NODELAY, m_settings.tcpNoDelay ? 1 : 0);
     m_status.setState(LinkStatus::State::Connecting, endpoint(m_settings));
     m_running = true;
     m_stopping = false;

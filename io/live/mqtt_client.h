@@ -36,6 +36,8 @@ struct MqttSettings {
     /// QoS 1 messages sent before their acknowledgement; 0 is unlimited (a publisher that must not let
     /// a burst wait on round trips, as the simulator's gateway). libmosquitto's default is 20.
     int maxInflight = 20;
+    /// Small messages go out at once instead of waiting for Nagle's algorithm to fill a segment.
+    bool tcpNoDelay = true;
 };
 
 /// A libmosquitto client. Network I/O runs on a thread of its own, which (re)connects by itself with

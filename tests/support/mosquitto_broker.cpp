@@ -14,7 +14,7 @@ int freeTcpPort() {
     return server.serverPort();
 }
 
-MosquittoBroker::MosquittoBroker()
+MosquittoBroker::MosquittoBroker(bool persistence)
     : m_port(freeTcpPort()) {
     QFile conf(m_dir.filePath(QStringLiteral("mosquitto.conf")));
     if (conf.open(QIODevice::WriteOnly))
@@ -22,14 +22,16 @@ MosquittoBroker::MosquittoBroker()
         conf.write(QStringLiteral("listener %1 127.0.0.1\n"
                                   "user root\n"
                                   "allow_anonymous true\n"
-                                  "persistence true\n"
-                                  "persistence_location %2/\n"
-                                  "autosave_on_changes true\n"
-                                  "autosave_interval 1\n"
+                                  "%3"
                                   "max_queued_messages 100000\n"
                                   "log_dest file %2/mosquitto.log\n")
                        .arg(m_port)
-                       .arg(m_dir.path())
+                       .arg(m_dir.path(), persistence ? QStringLiteral("persistence true\n"
+                                                                       "persistence_location %1/\n"
+                                                                       "autosave_on_changes true\n"
+                                                                       "autosave_interval 1\n")
+                                                            .arg(m_dir.path())
+                                                      : QString())
                        .toUtf8());
 }
 

@@ -8,10 +8,11 @@
 namespace waymark::test {
 
 /// A real Mosquitto broker (Debian's) on a free loopback port, with persistence so that sessions and
-/// queued QoS 1 messages survive a restart. Stopped when destroyed.
+/// queued QoS 1 messages survive a restart (without, for benchmarks: persistence saves its database on
+/// every change). Stopped when destroyed.
 class MosquittoBroker {
 public:
-    MosquittoBroker();
+    explicit MosquittoBroker(bool persistence = true);
     ~MosquittoBroker();
 
     bool start();
