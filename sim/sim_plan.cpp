@@ -54,14 +54,15 @@ PlanStep ride(const SimWorld& world, const Connector& connector, const QString& 
 
 /// Where an order node without nodePosition is: a POI's pose, or a switching node's placement (on the
 /// robot's map when it has one there).
-std::optional<AgvPosition> projectPosition(const SimWorld& world, const QString& nodeId, const QString& map) {
+std::optional<NodePosition> projectPosition(const SimWorld& world, const QString& nodeId,
+                                            const QString& map) {
     if (const Poi* p = world.poi(nodeId))
-        return AgvPosition{p->pose.x, p->pose.y, p->pose.theta, p->mapId, true};
+        return NodePosition{p->pose.x, p->pose.y, p->pose.theta, p->mapId};
     const SwitchingNode* s = world.project().find<SwitchingNode>(nodeId);
     if (!s || s->placements.isEmpty())
         return std::nullopt;
     const auto it = s->placements.contains(map) ? s->placements.find(map) : s->placements.begin();
-    return AgvPosition{it->x, it->y, it->theta, it.key(), true};
+    return NodePosition{it->x, it->y, it->theta, it.key()};
 }
 
 OrderRefusal refusal(const QString& type, const QString& description) {
@@ -172,7 +173,7 @@ std::variant<Plan, OrderRefusal> planOrder(SimWorld& world, const Whereabouts& f
     Point2D at = from.position;
     for (std::size_t k = 0; k < nodes.size(); ++k) {
         const OrderNode& n = nodes[k];
-        const std::optional<AgvPosition> target =
+        const std::optional<NodePosition> target =
             n.position ? n.position : projectPosition(world, n.nodeId, map);
         if (!target)
             return refusal(QStringLiteral("validationError"),
@@ -188,6 +189,10 @@ std::variant<Plan, OrderRefusal> planOrder(SimWorld& world, const Whereabouts& f
             plan.startsAtFirstNode = true;
             if (target->mapId != map) // at the switching node; the order goes on from its other placement
                 plan.steps.push_back(switchTo(world, n.nodeId, map, target->mapId, goal));
+        } else if (atNode == n.nodeId && target->mapId != map) {
+            // The switching node again, on the next map (as Waymark's route orders list it): the switch.
+            plan.steps.push_back(switchTo(world, n.nodeId, map, target->mapId, goal));
+            plan.steps.back().reaches = reached;
         } else if (target->mapId == map) {
             Path path = world.gridPath(map, at, goal);
             if (!path)

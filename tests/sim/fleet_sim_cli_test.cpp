@@ -7,6 +7,7 @@
 #include "support/test_files.h"
 
 #include "io/live/live_link.h"
+#include "io/live/route_order.h"
 #include "model/router.h"
 #include "model/topology_builder.h"
 
@@ -332,13 +333,14 @@ void expectOrderDriven(FleetModel& fleet, LiveLink& link) {
                                                                  : QStringLiteral("Intensive Care Station"));
     const auto route = router.route(first->id, goal->id, weekTime(2, 11, 0));
     ASSERT_TRUE(route) << route.error().message.toStdString();
-    QList<OrderNode> nodes;
+    // As the editor's "send to POI" does: from where the robot was last seen, along the route.
+    const Order order = orderForRoute(robot, *status.position, route.value(), goal->pose.theta,
+                                      QStringLiteral("send-to-poi-1"));
     QStringList ids;
-    for (const RouteNode& n : route.value().nodes) {
-        nodes << OrderNode{n.id, 0, true, AgvPosition{n.position.x, n.position.y, 0.0, n.mapId, true}};
-        ids << n.id;
-    }
-    ASSERT_TRUE(link.sendOrder(makeOrder(robot, QStringLiteral("send-to-poi-1"), nodes)));
+    for (const OrderNode& n : order.nodes)
+        if (ids.isEmpty() || ids.back() != n.nodeId)
+            ids << n.nodeId;
+    ASSERT_TRUE(link.sendOrder(order));
     ASSERT_TRUE(
         waitFor([&] { return fleet.robot(robot)->orderId == QLatin1String("send-to-poi-1"); }, 10000));
     QStringList reached;

@@ -2,6 +2,7 @@
 // elevator rides, battery and charging, errors, rates, and orders.
 #include "sim_test_support.h"
 
+#include "io/live/route_order.h"
 #include "io/live/vda5050_order.h"
 
 #include <QJsonArray>
@@ -75,12 +76,13 @@ QStringList errorTypes(const Sent& state) {
     return types;
 }
 
-/// The order "send to POI" sends: the route's nodes, each with its position and map id.
-Order orderAlong(const FleetSimulator& simulator, int robot, const QString& orderId, const Route& route) {
-    QList<OrderNode> nodes;
-    for (const RouteNode& n : route.nodes)
-        nodes << OrderNode{n.id, 0, true, AgvPosition{n.position.x, n.position.y, 0.0, n.mapId, true}};
-    return makeOrder(simulator.robot(robot).key(), orderId, nodes);
+/// The order the editor's "send to POI" sends (orderForRoute): the robot's position, then the route's
+/// nodes with their positions and map ids, each switching node once per map it joins.
+Order orderAlong(const FleetSimulator& simulator, int robot, const QString& orderId, const Route& route,
+                 double goalHeading) {
+    const SimRobot& r = simulator.robot(robot);
+    const AgvPosition from{r.position().x, r.position().y, 0.0, r.mapId(), true};
+    return orderForRoute(r.key(), from, route, goalHeading, orderId);
 }
 
 } // namespace
@@ -334,7 +336,8 @@ TEST(FleetSimulator, AnOrderIsDrivenNodeByNodeAcrossMapsAndFloors) {
     const auto route = simulator->world().router().route(start, goal->id, options.start);
     ASSERT_TRUE(route) << route.error().message.toStdString();
     ASSERT_GE(route.value().nodes.size(), 3u);
-    const Order order = orderAlong(*simulator, 0, QStringLiteral("order-77"), route.value());
+    const Order order =
+        orderAlong(*simulator, 0, QStringLiteral("order-77"), route.value(), goal->pose.theta);
     simulator->receiveOrder(simulator->topic(0, Vda5050Topic::Order), encodeOrder(order));
     run(*simulator, 0.02);
     EXPECT_EQ(robot.orderId(), QStringLiteral("order-77"));
@@ -360,9 +363,11 @@ TEST(FleetSimulator, AnOrderIsDrivenNodeByNodeAcrossMapsAndFloors) {
         lastRemaining = remaining;
         finished = remaining == 0;
     }
-    QStringList expected;
+    QStringList expected; // a switching node is one node to the state, whichever map it is listed on
     for (const OrderNode& n : order.nodes)
-        expected << n.nodeId;
+        if (expected.isEmpty() || expected.back() != n.nodeId)
+            expected << n.nodeId;
+    EXPECT_EQ(expected.front(), QStringLiteral("start"));
     EXPECT_EQ(reached, expected);
     EXPECT_TRUE(finished);
     EXPECT_EQ(lastSequence, order.nodes.back().sequenceId);
@@ -390,9 +395,9 @@ TEST(FleetSimulator, OrdersItCannotDriveAreRefusedWithAnError) {
         if (p.mapId != robot.mapId())
             far = &p;
     ASSERT_TRUE(far);
-    const Order unreachable =
-        makeOrder(robot.key(), QStringLiteral("too-far"),
-                  {OrderNode{far->id, 0, true, AgvPosition{far->pose.x, far->pose.y, 0, far->mapId, true}}});
+    const Order unreachable = makeOrder(
+        robot.key(), QStringLiteral("too-far"),
+        {OrderNode{far->id, 0, true, NodePosition{far->pose.x, far->pose.y, std::nullopt, far->mapId}}});
     simulator->receiveOrder(simulator->topic(0, Vda5050Topic::Order), encodeOrder(unreachable));
     run(*simulator, 0.02);
     ASSERT_FALSE(r.sent.empty());

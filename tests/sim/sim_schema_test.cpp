@@ -44,7 +44,8 @@ TEST(SimulatorMessages, ValidateAgainstTheOfficialSchemas) {
             ASSERT_TRUE(route);
             QList<OrderNode> nodes;
             for (const RouteNode& n : route.value().nodes)
-                nodes << OrderNode{n.id, 0, true, AgvPosition{n.position.x, n.position.y, 0, n.mapId, true}};
+                nodes << OrderNode{n.id, 0, true,
+                                   NodePosition{n.position.x, n.position.y, std::nullopt, n.mapId}};
             orders.push_back(encodeOrder(makeOrder(robot.key(), QStringLiteral("order-1"), nodes)));
             simulator.receiveOrder(simulator.topic(1, Vda5050Topic::Order), orders.back());
         }
@@ -53,7 +54,7 @@ TEST(SimulatorMessages, ValidateAgainstTheOfficialSchemas) {
             orders.push_back(
                 encodeOrder(makeOrder(simulator.robot(2).key(), QStringLiteral("order-2"),
                                       {OrderNode{QStringLiteral("nowhere"), 0, true,
-                                                 AgvPosition{1e4, 1e4, 0, somewhere.mapId, true}}})));
+                                                 NodePosition{1e4, 1e4, std::nullopt, somewhere.mapId}}})));
             simulator.receiveOrder(simulator.topic(2, Vda5050Topic::Order), orders.back());
             simulator.receiveOrder(simulator.topic(3, Vda5050Topic::Order),
                                    QJsonObject{{QStringLiteral("orderId"), 5}});
