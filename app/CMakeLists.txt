@@ -28,6 +28,7 @@ add_library(waymark_gui STATIC
     gui/connections_dock.cpp
     gui/fleet_dock.cpp
     gui/live_session.cpp
+    gui/simulated_fleet.cpp
     gui/gui_main.cpp
     gui/main_window.cpp
     gui/main_window_live.cpp

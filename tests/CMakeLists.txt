@@ -70,8 +70,10 @@ target_compile_definitions(waymark_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:
 
 waymark_test(waymark_gui_tests WIDGETS
     SOURCES gui/main_window_test.cpp gui/editing_test.cpp gui/large_map_test.cpp gui/live_gui_test.cpp
-            gui/gui_test_helpers.cpp
+            gui/simulated_fleet_test.cpp gui/gui_test_helpers.cpp
     LIBS waymark_gui)
+add_dependencies(waymark_gui_tests waymark-sim)
+target_compile_definitions(waymark_gui_tests PRIVATE WAYMARK_SIM_PROGRAM="$<TARGET_FILE:waymark-sim>")
 
 # map-info checked against an independent reading of the maps (pure Python, no shared code).
 add_test(NAME map_info_independent_counts

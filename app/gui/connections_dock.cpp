@@ -13,6 +13,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 namespace waymark {
@@ -81,7 +82,8 @@ ConnectionsDock::ConnectionsDock(LiveSession* session, QWidget* parent)
     , m_session(session)
     , m_summary(new QLabel)
     , m_problems(new QListWidget)
-    , m_mqttButton(new QPushButton(QStringLiteral("Connect to MQTT broker…"))) {
+    , m_mqttButton(new QPushButton(QStringLiteral("Connect to MQTT broker…")))
+    , m_buttons(new QVBoxLayout) {
     setObjectName(QStringLiteral("ConnectionsDock"));
     m_summary->setTextFormat(Qt::RichText);
     m_summary->setWordWrap(true);
@@ -90,7 +92,8 @@ ConnectionsDock::ConnectionsDock(LiveSession* session, QWidget* parent)
     auto* body = new QWidget;
     auto* layout = new QVBoxLayout(body);
     layout->addWidget(m_summary);
-    layout->addWidget(m_mqttButton);
+    m_buttons->addWidget(m_mqttButton);
+    layout->addLayout(m_buttons);
     layout->addWidget(new QLabel(QStringLiteral("Problems (the latest of each kind)")));
     layout->addWidget(m_problems, 1);
     setWidget(body);
@@ -103,6 +106,13 @@ ConnectionsDock::ConnectionsDock(LiveSession* session, QWidget* parent)
     connect(m_session, &LiveSession::fleetUpdated, this, &ConnectionsDock::refresh);
     connect(m_session, &LiveSession::statusChanged, this, &ConnectionsDock::refresh);
     refresh();
+}
+
+void ConnectionsDock::addLinkAction(QAction* action) {
+    auto* button = new QToolButton;
+    button->setDefaultAction(action);
+    button->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    m_buttons->addWidget(button);
 }
 
 void ConnectionsDock::connectMqtt() {

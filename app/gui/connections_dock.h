@@ -4,9 +4,11 @@
 
 #include <QDockWidget>
 
+class QAction;
 class QLabel;
 class QListWidget;
 class QPushButton;
+class QVBoxLayout;
 
 namespace waymark {
 
@@ -22,6 +24,8 @@ public:
 
     QLabel* summary() const { return m_summary; }
     QListWidget* problems() const { return m_problems; }
+    /// A button for another way robots arrive (the simulated fleet), under the broker's.
+    void addLinkAction(QAction* action);
 
 private:
     void refresh();
@@ -31,6 +35,7 @@ private:
     QLabel* m_summary;
     QListWidget* m_problems;
     QPushButton* m_mqttButton;
+    QVBoxLayout* m_buttons;
     MessageCounts m_lastCounts;
     qint64 m_lastCountsMs = 0;
     QString m_rates;

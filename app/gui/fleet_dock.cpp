@@ -86,15 +86,28 @@ std::optional<RobotKey> FleetDock::followed() const {
     return keyAt(m_table->selectionModel()->selectedRows().first().row());
 }
 
+void FleetDock::follow(const QString& robot) {
+    m_toFollow = robot;
+    m_follow->setChecked(true);
+    refresh();
+}
+
 void FleetDock::refresh() {
     const FleetModel& fleet = m_session->fleet();
     const std::vector<RobotStatus>& robots = m_session->robots();
     const qint64 now = fleet.now();
     // Rows follow the (sorted) snapshot; the selection stays on the same robot.
-    const std::optional<RobotKey> selected =
+    std::optional<RobotKey> selected =
         m_table->selectionModel()->selectedRows().isEmpty()
             ? std::nullopt
             : std::optional(keyAt(m_table->selectionModel()->selectedRows().first().row()));
+    if (!m_toFollow.isEmpty())
+        for (const RobotStatus& r : robots)
+            if (r.key.toString() == m_toFollow || r.key.serialNumber == m_toFollow) {
+                selected = r.key;
+                m_toFollow.clear();
+                break;
+            }
     m_table->setRowCount(int(robots.size()));
     for (int row = 0; row < int(robots.size()); ++row) {
         const RobotStatus& r = robots[std::size_t(row)];

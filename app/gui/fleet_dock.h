@@ -22,6 +22,9 @@ public:
     /// The map names to show instead of ids (unknown ids are shown as such).
     void setMapNames(QHash<QString, QString> names) { m_mapNames = std::move(names); }
     std::optional<RobotKey> followed() const;
+    /// Selects and follows a robot ("manufacturer/serial" or just the serial number), now or as soon as
+    /// it is first heard from.
+    void follow(const QString& robot);
     QTableWidget* table() const { return m_table; }
 
 Q_SIGNALS:
@@ -36,6 +39,7 @@ private:
     QTableWidget* m_table;
     QCheckBox* m_follow;
     QHash<QString, QString> m_mapNames;
+    QString m_toFollow;
 };
 
 /// A robot's state in a few words: "driving", "FATAL: emergencyStop", "stale 4 s", "offline".

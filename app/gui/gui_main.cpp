@@ -1,5 +1,6 @@
 #include "gui_main.h"
 
+#include "fleet_dock.h"
 #include "main_window.h"
 
 #include "widgets/floor_stack/vtk_gl_widget.h"
@@ -52,12 +53,31 @@ int runGui(int argc, char** argv) {
     const QCommandLineOption routeTo(QStringLiteral("route-to"), QStringLiteral("... to this POI (name)."),
                                      QStringLiteral("name"));
     const QCommandLineOption stack(QStringLiteral("floor-stack"), QStringLiteral("Show the 3D floor stack."));
-    parser.addOptions({screenshot, map, select, topology, size, colors, routeFrom, routeTo, stack});
+    const QCommandLineOption simulate(
+        QStringLiteral("simulate"),
+        QStringLiteral("Run this many simulated robots (waymark-sim) on the project, on the socket link."),
+        QStringLiteral("robots"));
+    const QCommandLineOption linkPort(QStringLiteral("link-port"),
+                                      QStringLiteral("Listen for robots on this loopback port (0: any free "
+                                                     "one) instead of the configured one (default 7505)."),
+                                      QStringLiteral("port"));
+    const QCommandLineOption follow(
+        QStringLiteral("follow"), QStringLiteral("Follow this robot (serial number) once it is heard from."),
+        QStringLiteral("robot"));
+    parser.addOptions({screenshot, map, select, topology, size, colors, routeFrom, routeTo, stack, simulate,
+                       linkPort, follow});
     parser.addPositionalArgument(QStringLiteral("project"), QStringLiteral("A project to open."),
                                  QStringLiteral("[project]"));
     parser.process(app);
 
-    MainWindow window;
+    bool portOk = true;
+    const uint port = parser.value(linkPort).toUInt(&portOk);
+    if (parser.isSet(linkPort) && (!portOk || port > 65535)) {
+        std::fprintf(stderr, "waymark: --link-port: '%s' is no port number\n",
+                     qPrintable(parser.value(linkPort)));
+        return 2;
+    }
+    MainWindow window(parser.isSet(linkPort) ? std::optional<quint16>(quint16(port)) : std::nullopt);
     const QStringList wh = parser.value(size).split(QLatin1Char('x'));
     if (wh.size() == 2)
         window.resize(wh[0].toInt(), wh[1].toInt());
@@ -86,10 +106,27 @@ int runGui(int argc, char** argv) {
     if (parser.isSet(select))
         if (const Poi* poi = window.document()->project().poiByName(parser.value(select)))
             window.jumpTo({ObjectKind::Poi, poi->id});
+    if (parser.isSet(follow))
+        window.fleetDock()->follow(parser.value(follow));
+    int robots = 0;
+    if (parser.isSet(simulate)) {
+        robots = parser.value(simulate).toInt();
+        if (robots < 1) {
+            std::fprintf(stderr, "waymark: --simulate: '%s' is no number of robots\n",
+                         qPrintable(parser.value(simulate)));
+            return 2;
+        }
+        if (Status s = window.startSimulatedRobots(robots)) {
+            std::fprintf(stderr, "waymark: simulated robots: %s\n", qPrintable(s->message));
+            if (parser.isSet(screenshot))
+                return 2;
+        }
+    }
     if (!parser.isSet(screenshot))
         return app.exec();
 
-    QTimer::singleShot(600, &window, [&] {
+    // With simulated robots, the picture waits until they have been driving for a while.
+    QTimer::singleShot(robots > 0 ? 8000 : 600, &window, [&] {
         const bool ok = window.grab().save(parser.value(screenshot));
         std::fprintf(ok ? stdout : stderr, "%s %s\n", ok ? "wrote" : "cannot write",
                      qPrintable(parser.value(screenshot)));

@@ -1,4 +1,5 @@
 #include "main_window.h"
+#include "simulated_fleet.h"
 
 #include "annotations_dock.h"
 #include "autosaver.h"
@@ -36,7 +37,7 @@ const QString kMapFilter = QStringLiteral("ROS maps (*.yaml *.yml)");
 constexpr int kWindowStateVersion = 2;
 } // namespace
 
-MainWindow::MainWindow(QWidget* parent)
+MainWindow::MainWindow(std::optional<quint16> linkPort, QWidget* parent)
     : QMainWindow(parent)
     , m_prompts(UserPrompts::interactive())
     , m_selection(new SelectionModel(this))
@@ -75,7 +76,7 @@ MainWindow::MainWindow(QWidget* parent)
     });
 
     createDocks();
-    createLiveDocks();
+    createLiveDocks(linkPort);
     createActions();
     createProjectMenu();
     resize(1400, 900);
@@ -86,6 +87,7 @@ MainWindow::MainWindow(QWidget* parent)
 }
 
 MainWindow::~MainWindow() {
+    m_simulator->stop(); // its robots sign off while the link still listens
     // Everything that looks at the document lets go of it before it is destroyed (the docks are
     // destroyed later, with the widget tree, and may still paint on the way).
     detachDocumentTools();
@@ -219,6 +221,7 @@ void MainWindow::createActions() {
 }
 
 void MainWindow::setDocument(std::unique_ptr<Document> document) {
+    m_simulator->stop(); // its robots drive on the project that is being closed
     detachDocumentTools();
     m_view->setMapScene(nullptr);
     m_scene.reset();

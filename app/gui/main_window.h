@@ -4,6 +4,7 @@
 
 #include "io/grid_image.h"
 #include "model/document.h"
+#include "model/result.h"
 #include "model/robot_report.h"
 #include "widgets/map_editor/selection_model.h"
 
@@ -11,6 +12,7 @@
 #include <QPointer>
 
 #include <memory>
+#include <optional>
 
 class QAction;
 class QLabel;
@@ -25,6 +27,7 @@ class ConnectionsDock;
 class FleetDock;
 class FloorStackView;
 class LiveSession;
+class SimulatedFleet;
 class LiveTopology;
 class RoutePanel;
 class MapScene;
@@ -40,7 +43,8 @@ class MainWindow : public QMainWindow {
     Q_OBJECT
 
 public:
-    explicit MainWindow(QWidget* parent = nullptr);
+    /// Listens for robots on `linkPort`, or on the port in the settings (`live/linkPort`, default 7505).
+    explicit MainWindow(std::optional<quint16> linkPort = std::nullopt, QWidget* parent = nullptr);
     ~MainWindow() override;
 
     /// Replaces the dialogs and questions (tests).
@@ -80,6 +84,10 @@ public:
     /// Plans a route from where the robot is to a POI and sends it as a VDA 5050 order; false (with the
     /// reason in the status bar) when there is no route or no link to the robot.
     bool sendRobotTo(const RobotKey& robot, const QString& poiId);
+    /// Runs the fleet simulator on the saved project, its robots connecting to this window's socket link
+    /// (the reason in the status bar when it cannot start).
+    Status startSimulatedRobots(int robots);
+    SimulatedFleet* simulatedFleet() const { return m_simulator; }
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -101,7 +109,7 @@ private:
     void updateTopologyOverlay();
     void updateRouteOverlays();
     void showLeg(const QString& mapId, const QVector<QPointF>& path);
-    void createLiveDocks();
+    void createLiveDocks(std::optional<quint16> linkPort);
     void updateRobots();
     void centreOnRobot(const RobotKey& robot);
     void askWhereToSend(const RobotKey& robot);
@@ -123,6 +131,8 @@ private:
     LiveSession* m_live = nullptr;
     FleetDock* m_fleetDock = nullptr;
     ConnectionsDock* m_connectionsDock = nullptr;
+    SimulatedFleet* m_simulator = nullptr;
+    QAction* m_simulateAction = nullptr;
     qint64 m_lastStackRobotsMs = 0;
     MapsFloorsDock* m_mapsFloors = nullptr;
     AnnotationsDock* m_annotations = nullptr;

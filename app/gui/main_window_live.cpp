@@ -4,6 +4,7 @@
 #include "fleet_dock.h"
 #include "live_session.h"
 #include "main_window.h"
+#include "simulated_fleet.h"
 
 #include "io/live/route_order.h"
 #include "model/live_topology.h"
@@ -12,6 +13,7 @@
 #include "widgets/map_editor/map_view.h"
 #include "widgets/map_editor/robot_layer_item.h"
 
+#include <QAction>
 #include <QDateTime>
 #include <QInputDialog>
 #include <QSettings>
@@ -37,11 +39,14 @@ RobotLook lookOf(const RobotStatus& r, Liveness liveness) {
 
 } // namespace
 
-void MainWindow::createLiveDocks() {
+void MainWindow::createLiveDocks(std::optional<quint16> linkPort) {
     m_live = new LiveSession(this);
     LinkServerSettings link;
     link.port =
-        quint16(QSettings().value(QStringLiteral("live/linkPort"), LiveSession::kDefaultLinkPort).toUInt());
+        linkPort
+            ? *linkPort
+            : quint16(
+                  QSettings().value(QStringLiteral("live/linkPort"), LiveSession::kDefaultLinkPort).toUInt());
     if (Status s = m_live->listen(link))
         statusBar()->showMessage(QStringLiteral("Live link: %1").arg(s->message), 10000);
     m_fleetDock = new FleetDock(m_live, this);
@@ -54,6 +59,51 @@ void MainWindow::createLiveDocks() {
     connect(m_live, &LiveSession::fleetUpdated, this, &MainWindow::updateRobots);
     connect(m_fleetDock, &FleetDock::robotActivated, this, &MainWindow::centreOnRobot);
     connect(m_fleetDock, &FleetDock::sendToPoiRequested, this, &MainWindow::askWhereToSend);
+
+    m_simulator = new SimulatedFleet(this);
+    m_simulateAction = new QAction(QStringLiteral("Simulated Robots…"), this);
+    m_simulateAction->setCheckable(true);
+    m_simulateAction->setToolTip(QStringLiteral(
+        "Runs waymark-sim on the saved project: robots that drive between its POIs, on the socket "
+        "link"));
+    connect(m_simulateAction, &QAction::triggered, this, [this](bool on) {
+        if (!on) {
+            m_simulator->stop();
+            return;
+        }
+        m_simulateAction->setChecked(false); // until the simulator runs
+        QSettings settings;
+        bool ok = false;
+        const int robots = QInputDialog::getInt(
+            this, QStringLiteral("Simulated robots"), QStringLiteral("How many robots:"),
+            settings.value(QStringLiteral("live/simulatedRobots"), 6).toInt(), 1, 500, 1, &ok);
+        if (!ok)
+            return;
+        settings.setValue(QStringLiteral("live/simulatedRobots"), robots);
+        startSimulatedRobots(robots);
+    });
+    connect(m_simulator, &SimulatedFleet::runningChanged, this, [this](bool running) {
+        m_simulateAction->setChecked(running);
+        m_simulateAction->setText(
+            running ? QStringLiteral("Stop the %1 Simulated Robots").arg(m_simulator->robots())
+                    : QStringLiteral("Simulated Robots…"));
+    });
+    connect(m_simulator, &SimulatedFleet::failed, this,
+            [this](const QString& why) { statusBar()->showMessage(why, 15000); });
+    m_connectionsDock->addLinkAction(m_simulateAction);
+}
+
+Status MainWindow::startSimulatedRobots(int robots) {
+    Status s = m_simulator->start(m_document->filePath(), m_live->linkPort(), robots);
+    if (s)
+        statusBar()->showMessage(QStringLiteral("Cannot start simulated robots: %1").arg(s->message), 15000);
+    else
+        statusBar()->showMessage(
+            QStringLiteral("%1 simulated robots connecting to the socket link%2")
+                .arg(robots)
+                .arg(m_document->isModified() ? QStringLiteral(" (on the saved project)") : QString()),
+            8000);
+    return s;
 }
 
 void MainWindow::updateRobots() {

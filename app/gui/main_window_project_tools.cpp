@@ -1,6 +1,8 @@
 // The main window's tools that work on the whole project: the live topology and its overlays, the
 // route panel, the 3D floor stack, floors from a pressure log, map alignment and the doorplates.
 #include "annotations_dock.h"
+#include "connections_dock.h"
+#include "fleet_dock.h"
 #include "main_window.h"
 #include "topology_views.h"
 
@@ -59,6 +61,12 @@ void MainWindow::createProjectMenu() {
     QAction* route = m_routeDock->toggleViewAction();
     route->setText(QStringLiteral("&Route Between POIs"));
     menu->addAction(route);
+
+    QMenu* live = menuBar()->addMenu(QStringLiteral("&Live"));
+    live->addAction(m_simulateAction);
+    live->addSeparator();
+    live->addAction(m_fleetDock->toggleViewAction());
+    live->addAction(m_connectionsDock->toggleViewAction());
 }
 
 void MainWindow::detachDocumentTools() {
