@@ -27,6 +27,7 @@ add_library(waymark_gui STATIC
     gui/autosaver.cpp
     gui/connections_dock.cpp
     gui/fleet_dock.cpp
+    gui/fleet_table_model.cpp
     gui/live_session.cpp
     gui/simulated_fleet.cpp
     gui/gui_main.cpp

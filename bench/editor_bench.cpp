@@ -1,12 +1,14 @@
 // The editor's responsiveness (issue #3): opening the demo project up to the first painted map, and the
 // frame time of panning and zooming a 10000 x 10000 map carrying 5000 annotations. Run under Xvfb:
 //   xvfb-run -a build/bench/waymark_editor_bench
+#include "app/gui/live_session.h"
 #include "app/gui/main_window.h"
 #include "widgets/map_editor/map_scene.h"
 #include "widgets/map_editor/map_view.h"
 #include "widgets/map_editor/robot_layer_item.h"
 
 #include <QApplication>
+#include <QDateTime>
 #include <QElapsedTimer>
 #include <QRandomGenerator>
 #include <QScrollBar>
@@ -178,8 +180,81 @@ void BM_RobotsFrame(benchmark::State& state) {
     reportPercentiles(state, ms);
 }
 
+/// The whole window's frame with a live fleet (issue #7): N robots on the open map of the demo, each
+/// with a new visualization since the last frame (as 1000 robots at 10 Hz give every 33 ms), then what
+/// one coalesced update costs the GUI thread: the snapshot, the Fleet and Connections docks, the robot
+/// layer and the repaint of everything that changed.
+void BM_LiveFleetWindowFrame(benchmark::State& state) {
+    MainWindow window;
+    window.resize(1400, 900);
+    window.openProject(QStringLiteral(WAYMARK_SOURCE_DIR "/resources/demo/bispebjerg.waymark"));
+    window.openMap(QStringLiteral("entrance"));
+    window.show();
+    if (!QTest::qWaitForWindowExposed(&window))
+        state.SkipWithError("the window was never shown");
+    const LocalMap* map = window.document()->project().find<LocalMap>(QStringLiteral("entrance"));
+    const double w = map->grid->width() * map->grid->resolution();
+    const double h = map->grid->height() * map->grid->resolution();
+    FleetModel& fleet = window.liveSession()->fleet();
+    const int robots = int(state.range(0));
+    struct Sim {
+        RobotKey key;
+        Pose2D pose;
+    };
+    std::vector<Sim> sims;
+    QRandomGenerator rng(11);
+    for (int i = 0; i < robots; ++i) {
+        Sim s{{QStringLiteral("bench"), QStringLiteral("robot-%1").arg(i)},
+              {map->grid->origin().x + rng.bounded(w), map->grid->origin().y + rng.bounded(h),
+               rng.bounded(6.28)}};
+        StateReport report;
+        report.header = {1, QDateTime::currentDateTimeUtc(), QStringLiteral("2.0.0"), s.key};
+        report.position = AgvPosition{s.pose.x, s.pose.y, s.pose.theta, map->id, true};
+        report.batteryCharge = 80;
+        report.driving = true;
+        fleet.apply(report);
+        sims.push_back(s);
+    }
+    // They have been driving a while: full trails (600 points, one every 5 cm).
+    qint64 sequence = 2;
+    for (int step = 0; step < 600; ++step, ++sequence)
+        for (Sim& s : sims) {
+            s.pose.x += 0.06 * std::cos(s.pose.theta);
+            s.pose.y += 0.06 * std::sin(s.pose.theta);
+            VisualizationReport v;
+            v.header = {sequence, QDateTime::currentDateTimeUtc(), QStringLiteral("2.0.0"), s.key};
+            v.position = AgvPosition{s.pose.x, s.pose.y, s.pose.theta, map->id, true};
+            fleet.apply(v);
+        }
+    std::vector<double> ms;
+    for (auto _ : state) {
+        for (Sim& s : sims) {
+            s.pose.x += 0.06 * std::cos(s.pose.theta);
+            s.pose.y += 0.06 * std::sin(s.pose.theta);
+            VisualizationReport v;
+            v.header = {sequence, QDateTime::currentDateTimeUtc(), QStringLiteral("2.0.0"), s.key};
+            v.position = AgvPosition{s.pose.x, s.pose.y, s.pose.theta, map->id, true};
+            fleet.apply(v);
+        }
+        ++sequence;
+        QElapsedTimer timer;
+        timer.start();
+        window.liveSession()->publish();
+        QCoreApplication::processEvents(); // the repaints the update asked for
+        ms.push_back(timer.nsecsElapsed() / 1e6);
+        state.SetIterationTime(ms.back() / 1e3);
+    }
+    reportPercentiles(state, ms);
+}
+
 } // namespace
 
+BENCHMARK(BM_LiveFleetWindowFrame)
+    ->Arg(100)
+    ->Arg(1000)
+    ->UseManualTime()
+    ->Iterations(150)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RobotsFrame)
     ->Arg(100)
     ->Arg(1000)

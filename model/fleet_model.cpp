@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace waymark {
 
@@ -23,9 +24,9 @@ FleetModel::FleetModel(Clock clock, QObject* parent)
 void FleetModel::setTrailLength(std::size_t points) {
     std::lock_guard lock(m_mutex);
     m_trailLength = points;
-    for (RobotStatus& r : m_robots)
-        while (r.trail.size() > m_trailLength)
-            r.trail.pop_front();
+    for (std::deque<TrailPoint>& trail : m_trails)
+        while (trail.size() > m_trailLength)
+            trail.pop_front();
 }
 
 void FleetModel::setMapFloors(QHash<QString, QString> mapFloors) {
@@ -55,16 +56,27 @@ void FleetModel::touched(RobotStatus& robot) {
         Q_EMIT dataArrived();
 }
 
-void FleetModel::addTrail(RobotStatus& robot, const AgvPosition& p) {
+void FleetModel::addTrail(const RobotKey& robot, const AgvPosition& p) {
+    std::deque<TrailPoint>& trail = m_trails[robot];
     // A new point only when the robot moved a little or changed map: a parked robot keeps a short trail.
-    if (!robot.trail.empty()) {
-        const TrailPoint& last = robot.trail.back();
+    if (!trail.empty()) {
+        const TrailPoint& last = trail.back();
         if (last.mapId == p.mapId && std::hypot(last.x - p.x, last.y - p.y) < 0.05)
             return;
     }
-    robot.trail.push_back({m_clock(), p.mapId, p.x, p.y});
-    while (robot.trail.size() > m_trailLength)
-        robot.trail.pop_front();
+    trail.push_back({m_clock(), p.mapId, p.x, p.y});
+    while (trail.size() > m_trailLength)
+        trail.pop_front();
+}
+
+RobotStatus FleetModel::withTrail(const RobotStatus& robot, std::size_t trailPoints) const {
+    RobotStatus copy = robot;
+    const auto it = m_trails.constFind(robot.key);
+    if (it != m_trails.cend() && trailPoints > 0) {
+        const std::size_t n = std::min(trailPoints, it->size());
+        copy.trail.assign(it->end() - std::ptrdiff_t(n), it->end());
+    }
+    return copy;
 }
 
 void FleetModel::apply(const ConnectionReport& report) {
@@ -92,7 +104,7 @@ void FleetModel::storeState(const StateReport& report) {
         r.connection = ConnectionState::Online;
     if (report.position) {
         r.position = report.position;
-        addTrail(r, *report.position);
+        addTrail(r.key, *report.position);
     }
     if (report.velocity)
         r.velocity = report.velocity;
@@ -117,7 +129,7 @@ void FleetModel::apply(const VisualizationReport& report) {
         RobotStatus& r = entry(report.header.robot);
         if (report.position) {
             r.position = report.position;
-            addTrail(r, *report.position);
+            addTrail(r.key, *report.position);
         }
         if (report.velocity)
             r.velocity = report.velocity;
@@ -140,17 +152,20 @@ void FleetModel::countDropped() {
 void FleetModel::clear() {
     std::lock_guard lock(m_mutex);
     m_robots.clear();
+    m_trails.clear();
     m_counts = {};
 }
 
-std::vector<RobotStatus> FleetModel::snapshot() const {
+std::vector<RobotStatus> FleetModel::snapshot(std::size_t trailPoints) const {
     std::lock_guard lock(m_mutex);
     std::vector<RobotStatus> out;
     out.reserve(std::size_t(m_robots.size()));
     for (const RobotStatus& r : m_robots)
-        out.push_back(r);
-    std::sort(out.begin(), out.end(),
-              [](const RobotStatus& a, const RobotStatus& b) { return a.key.toString() < b.key.toString(); });
+        out.push_back(withTrail(r, trailPoints));
+    std::sort(out.begin(), out.end(), [](const RobotStatus& a, const RobotStatus& b) {
+        return std::tie(a.key.manufacturer, a.key.serialNumber) <
+               std::tie(b.key.manufacturer, b.key.serialNumber);
+    });
     return out;
 }
 
@@ -159,7 +174,7 @@ std::optional<RobotStatus> FleetModel::robot(const RobotKey& key) const {
     const auto it = m_robots.find(key);
     if (it == m_robots.end())
         return std::nullopt;
-    return *it;
+    return withTrail(*it, std::numeric_limits<std::size_t>::max());
 }
 
 MessageCounts FleetModel::counts() const {

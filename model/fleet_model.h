@@ -8,6 +8,7 @@
 #include <atomic>
 #include <deque>
 #include <functional>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <vector>
@@ -86,7 +87,11 @@ public:
     void countDropped();
     void clear();
 
-    std::vector<RobotStatus> snapshot() const;
+    /// Every robot, sorted by key, with (at most) the last `trailPoints` points of its trail: the views
+    /// draw a short tail, and copying whole trails of a large fleet 30 times a second costs more than
+    /// drawing it.
+    std::vector<RobotStatus>
+    snapshot(std::size_t trailPoints = std::numeric_limits<std::size_t>::max()) const;
     std::optional<RobotStatus> robot(const RobotKey& key) const;
     MessageCounts counts() const;
     qint64 now() const { return m_clock(); }
@@ -111,11 +116,14 @@ private:
     void storeState(const StateReport& report);
     RobotStatus& entry(const RobotKey& key);
     void touched(RobotStatus& robot);
-    void addTrail(RobotStatus& robot, const AgvPosition& position);
+    void addTrail(const RobotKey& robot, const AgvPosition& position);
+    /// A copy of the robot with the tail of its trail.
+    RobotStatus withTrail(const RobotStatus& robot, std::size_t trailPoints) const;
 
     Clock m_clock;
     mutable std::mutex m_mutex;
-    QHash<RobotKey, RobotStatus> m_robots;
+    QHash<RobotKey, RobotStatus> m_robots; ///< their trails are kept apart, in m_trails
+    QHash<RobotKey, std::deque<TrailPoint>> m_trails;
     QHash<QString, QString> m_mapFloors;
     QHash<QString, double> m_floorPressures;
     MessageCounts m_counts;

@@ -5,10 +5,11 @@
 #include <QDockWidget>
 
 class QCheckBox;
-class QTableWidget;
+class QTableView;
 
 namespace waymark {
 
+class FleetTableModel;
 class LiveSession;
 
 /// The robots the links report: id, state, battery, map and floor, last seen. Clicking a robot centres
@@ -20,12 +21,12 @@ public:
     FleetDock(LiveSession* session, QWidget* parent = nullptr);
 
     /// The map names to show instead of ids (unknown ids are shown as such).
-    void setMapNames(QHash<QString, QString> names) { m_mapNames = std::move(names); }
+    void setMapNames(QHash<QString, QString> names);
     std::optional<RobotKey> followed() const;
     /// Selects and follows a robot ("manufacturer/serial" or just the serial number), now or as soon as
     /// it is first heard from.
     void follow(const QString& robot);
-    QTableWidget* table() const { return m_table; }
+    QTableView* table() const { return m_table; }
 
 Q_SIGNALS:
     void robotActivated(const waymark::RobotKey& robot);
@@ -36,10 +37,11 @@ private:
     RobotKey keyAt(int row) const;
 
     LiveSession* m_session;
-    QTableWidget* m_table;
+    FleetTableModel* m_model;
+    QTableView* m_table;
     QCheckBox* m_follow;
-    QHash<QString, QString> m_mapNames;
     QString m_toFollow;
+    int m_sizedForRows = -1; ///< the row count the columns were last fitted to
 };
 
 /// A robot's state in a few words: "driving", "FATAL: emergencyStop", "stale 4 s", "offline".

@@ -1,6 +1,7 @@
 #include "live_session.h"
 
 #include "model/document.h"
+#include "widgets/map_editor/robot_layer_item.h"
 
 namespace waymark {
 
@@ -85,7 +86,8 @@ void LiveSession::publish() {
     m_fleet.markSeen();
     for (LinkStatus* s : statuses())
         s->markSeen();
-    m_robots = m_fleet.snapshot();
+    // As much trail as the map draws (the fleet's size changes by a robot or two between snapshots).
+    m_robots = m_fleet.snapshot(RobotLayerItem::trailPointsDrawn(m_robots.size()));
     Q_EMIT fleetUpdated();
 }
 

@@ -36,18 +36,20 @@ public:
     void setProject(const Document* document);
 
     FleetModel& fleet() { return m_fleet; }
+    const FleetModel& fleet() const { return m_fleet; }
     const std::vector<RobotStatus>& robots() const { return m_robots; }
     QList<LinkStatus*> statuses() const;
     quint16 linkPort() const;
     bool sendOrder(const Order& order);
+    /// Takes a snapshot of the fleet and hands it to the views now (otherwise at most every 33 ms after
+    /// new data, and once a second).
+    void publish();
 
 Q_SIGNALS:
     void fleetUpdated();
     void statusChanged();
 
 private:
-    void publish();
-
     FleetModel m_fleet;
     std::unique_ptr<LiveLink> m_link; ///< the socket link
     std::unique_ptr<LiveLink> m_mqtt; ///< MQTT, when connected

@@ -10,7 +10,7 @@
 #include "widgets/map_editor/robot_layer_item.h"
 
 #include <QSignalSpy>
-#include <QTableWidget>
+#include <QTableView>
 #include <QTest>
 
 #include <gtest/gtest.h>
@@ -71,19 +71,20 @@ TEST_F(LiveGuiTest, ARobotAppearsInTheFleetAndOnItsMap) {
     EXPECT_DOUBLE_EQ(marker->pose.y, waiting->pose.y);
     EXPECT_EQ(marker->look, RobotLook::Normal);
     EXPECT_EQ(marker->label, QStringLiteral("r1"));
-    QTableWidget* table = window->fleetDock()->table();
+    QAbstractItemModel* table = window->fleetDock()->table()->model();
     ASSERT_EQ(table->rowCount(), 1);
-    EXPECT_EQ(table->item(0, 0)->text(), QStringLiteral("sim/r1"));
-    EXPECT_EQ(table->item(0, 1)->text(), QStringLiteral("driving"));
-    EXPECT_EQ(table->item(0, 2)->text(), QStringLiteral("64 %"));
-    EXPECT_EQ(table->item(0, 3)->text(), QStringLiteral("Waiting Room"));
-    EXPECT_EQ(table->item(0, 4)->text(), QStringLiteral("1st floor"));
+    EXPECT_EQ(table->index(0, 0).data().toString(), QStringLiteral("sim/r1"));
+    EXPECT_EQ(table->index(0, 1).data().toString(), QStringLiteral("driving"));
+    EXPECT_EQ(table->index(0, 2).data().toString(), QStringLiteral("64 %"));
+    EXPECT_EQ(table->index(0, 3).data().toString(), QStringLiteral("Waiting Room"));
+    EXPECT_EQ(table->index(0, 4).data().toString(), QStringLiteral("1st floor"));
 
     // On another map, it leaves this one; on a map the project lacks, it is listed as unknown.
     robot->send(QStringLiteral("uagv/v2/sim/r1/state"), encodeState(robotOn("icu", 2, 2, 2)));
     ASSERT_TRUE(waitFor([&] { return window->mapScene()->robotCount() == 0; }));
     robot->send(QStringLiteral("uagv/v2/sim/r1/state"), encodeState(robotOn("parking-deck", 2, 2, 3)));
-    EXPECT_TRUE(waitFor([&] { return table->item(0, 3)->text().contains(QStringLiteral("unknown map")); }));
+    EXPECT_TRUE(waitFor(
+        [&] { return table->index(0, 3).data().toString().contains(QStringLiteral("unknown map")); }));
 }
 
 TEST_F(LiveGuiTest, ASilentRobotTurnsGrey) {
@@ -92,7 +93,41 @@ TEST_F(LiveGuiTest, ASilentRobotTurnsGrey) {
     ASSERT_TRUE(waitFor([&] { return window->mapScene()->robot(QStringLiteral("sim/r1")) != nullptr; }));
     EXPECT_TRUE(waitFor(
         [&] { return window->mapScene()->robot(QStringLiteral("sim/r1"))->look == RobotLook::Stale; }, 3000));
-    EXPECT_TRUE(window->fleetDock()->table()->item(0, 1)->text().startsWith(QStringLiteral("stale")));
+    EXPECT_TRUE(window->fleetDock()->table()->model()->index(0, 1).data().toString().startsWith(
+        QStringLiteral("stale")));
+}
+
+TEST_F(LiveGuiTest, AThousandRobotsUpdateTheFleetDockInOneStepAndKeepTheSelection) {
+    FleetModel& fleet = window->liveSession()->fleet();
+    const auto feed = [&](int robots, std::uint64_t id) {
+        for (int i = 0; i < robots; ++i) {
+            StateReport s = robotOn("waiting", 1 + i * 0.01, 1, id);
+            s.header.robot.serialNumber = QStringLiteral("r%1").arg(i, 4, 10, QLatin1Char('0'));
+            fleet.apply(s);
+        }
+        window->liveSession()->publish();
+    };
+    feed(1000, 1);
+    QAbstractItemModel* table = window->fleetDock()->table()->model();
+    ASSERT_EQ(table->rowCount(), 1000);
+    window->fleetDock()->table()->selectRow(500);
+    EXPECT_EQ(table->index(500, 0).data().toString(), QStringLiteral("sim/r0500"));
+
+    // The same robots again: one change for the whole table, no reset, the selection where it was.
+    QSignalSpy changed(table, &QAbstractItemModel::dataChanged);
+    QSignalSpy reset(table, &QAbstractItemModel::modelReset);
+    feed(1000, 2);
+    EXPECT_EQ(changed.count(), 1);
+    EXPECT_EQ(reset.count(), 0);
+    // A new robot sorted in before the selected one: the rows move, the selection stays on r0500.
+    StateReport first = robotOn("waiting", 1, 1, 3);
+    first.header.robot.serialNumber = QStringLiteral("a-new-one");
+    fleet.apply(first);
+    window->liveSession()->publish();
+    ASSERT_EQ(table->rowCount(), 1001);
+    const QModelIndexList selected = window->fleetDock()->table()->selectionModel()->selectedRows();
+    ASSERT_EQ(selected.size(), 1);
+    EXPECT_EQ(selected.first().data().toString(), QStringLiteral("sim/r0500"));
 }
 
 TEST_F(LiveGuiTest, RepaintsAreCoalescedWhateverTheMessageRate) {

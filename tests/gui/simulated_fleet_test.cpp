@@ -7,7 +7,7 @@
 #include "app/gui/simulated_fleet.h"
 
 #include <QSignalSpy>
-#include <QTableWidget>
+#include <QTableView>
 #include <QTest>
 
 #include <gtest/gtest.h>
@@ -70,10 +70,10 @@ TEST_F(SimulatedFleetTest, RobotsDriveOnTheProjectAndSignOffWhenStopped) {
         }
         return false;
     }));
-    QTableWidget* table = window->fleetDock()->table();
+    QAbstractItemModel* table = window->fleetDock()->table()->model();
     EXPECT_EQ(table->rowCount(), 3);
     for (int row = 0; row < table->rowCount(); ++row)
-        EXPECT_FALSE(table->item(row, 3)->text().contains(QStringLiteral("unknown map")));
+        EXPECT_FALSE(table->index(row, 3).data().toString().contains(QStringLiteral("unknown map")));
 
     window->simulatedFleet()->stop();
     EXPECT_FALSE(window->simulatedFleet()->isRunning());

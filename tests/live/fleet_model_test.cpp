@@ -68,6 +68,29 @@ TEST(FleetModel, KeepsABoundedTrailAndTheLatestState) {
     EXPECT_EQ(fleet.counts().received, 51);
 }
 
+TEST(FleetModel, SnapshotsAreSortedAndCarryTheTailOfEachTrail) {
+    FakeClock time;
+    FleetModel fleet(time.clock());
+    for (int i = 0; i < 40; ++i) {
+        fleet.apply(visualization("r2", i * 0.5));
+        fleet.apply(visualization("r1", i * 0.5));
+    }
+    const std::vector<RobotStatus> all = fleet.snapshot();
+    ASSERT_EQ(all.size(), 2u);
+    EXPECT_EQ(all[0].key.serialNumber, QStringLiteral("r1"));
+    EXPECT_EQ(all[1].key.serialNumber, QStringLiteral("r2"));
+    EXPECT_EQ(all[0].trail.size(), 40u);
+    const std::vector<RobotStatus> tails = fleet.snapshot(5);
+    ASSERT_EQ(tails[1].trail.size(), 5u);
+    EXPECT_DOUBLE_EQ(tails[1].trail.front().x, 35 * 0.5); // the latest five, oldest first
+    EXPECT_DOUBLE_EQ(tails[1].trail.back().x, 39 * 0.5);
+    EXPECT_TRUE(fleet.snapshot(0)[0].trail.empty());
+    EXPECT_EQ(fleet.robot({QStringLiteral("sim"), QStringLiteral("r1")})->trail.size(), 40u); // all of it
+    fleet.clear();
+    fleet.apply(visualization("r1", 100));
+    EXPECT_EQ(fleet.robot({QStringLiteral("sim"), QStringLiteral("r1")})->trail.size(), 1u); // a new start
+}
+
 TEST(FleetModel, FloorsComeFromTheMapOrThePressure) {
     FleetModel fleet;
     fleet.setMapFloors({{QStringLiteral("icu"), QStringLiteral("first")},

@@ -121,6 +121,12 @@ void expectLiveFleet(FleetModel& fleet, Sim& sim, int robots) {
             trails[r.key.serialNumber] = {r.trail.begin(), r.trail.end()};
         }
     EXPECT_EQ(sim.wait(), 0) << sim.errors().toStdString();
+    // The sign-offs were handed to the transport before the simulator exited; they arrive a little later.
+    EXPECT_TRUE(waitFor([&] {
+        const auto robots = fleet.snapshot(0);
+        return std::all_of(robots.begin(), robots.end(),
+                           [](const RobotStatus& r) { return r.connection == ConnectionState::Offline; });
+    }));
     const auto robotsSeen = fleet.snapshot();
     ASSERT_EQ(int(robotsSeen.size()), robots);
     int mapChanges = 0;

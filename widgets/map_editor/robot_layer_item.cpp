@@ -54,9 +54,8 @@ void RobotLayerItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* op
     painter->resetTransform();
     painter->setRenderHint(QPainter::Antialiasing, !crowded);
 
-    // Trails first, under every body: at most the last kMaxTrailPoints points each, a quarter of that in
-    // a crowd (where a long trail is only clutter).
-    const std::size_t trailPoints = crowded ? kMaxTrailPoints / 4 : kMaxTrailPoints;
+    // Trails first, under every body.
+    const std::size_t trailPoints = trailPointsDrawn(m_robots.size());
     for (const RobotMarker& r : m_robots) {
         if (r.trail.size() < 2)
             continue;
@@ -73,36 +72,23 @@ void RobotLayerItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* op
             painter->drawPolyline(line);
     }
 
-    // Bodies: a round body with a pointed nose, the shape of a small AMR from above.
+    // Bodies from sprites: stroking a thousand outlines a frame costs more than the rest of the frame.
     QFont font(QStringLiteral("DejaVu Sans"));
     font.setPixelSize(11);
     font.setBold(true);
     painter->setFont(font);
-    // A circle as a polygon: cheaper than an ellipse's curves, a thousand times per frame.
-    static const QPolygonF circle = [] {
-        QPolygonF p;
-        for (int i = 0; i < 16; ++i)
-            p << QPointF(10 * std::cos(i * std::numbers::pi / 8), 10 * std::sin(i * std::numbers::pi / 8));
-        return p;
-    }();
+    const qreal dpr = painter->device() ? painter->device()->devicePixelRatioF() : 1.0;
     int labelled = 0;
     for (const RobotMarker& r : m_robots) {
         const QPointF at = toDevice.map(QPointF(r.pose.x, r.pose.y));
         if (!view.contains(at))
             continue;
-        const double heading = r.pose.theta - m_originYaw;          // counter-clockwise on screen
-        const double c = std::cos(heading), s = -std::sin(heading); // screen y points down
-        const auto rotate = [&](double x, double y) { return at + QPointF(c * x - s * y, s * x + c * y); };
+        const double heading = r.pose.theta - m_originYaw; // counter-clockwise on screen
+        const int bucket = int(std::lround(heading / (2 * std::numbers::pi) * kHeadings)) % kHeadings;
+        const QPixmap& body = bodySprite(r.look, bucket < 0 ? bucket + kHeadings : bucket, dpr);
+        const QSizeF size = body.deviceIndependentSize();
+        painter->drawPixmap(at - QPointF(size.width() / 2, size.height() / 2), body);
         const QColor colour = robotColor(r.look);
-        painter->setPen(QPen(Qt::white, 1.5));
-        painter->setBrush(colour);
-        painter->drawPolygon(circle.translated(at));
-        painter->drawPolygon(QPolygonF{rotate(17, 0), rotate(6, -6), rotate(6, 6)});
-        if (r.look == RobotLook::Stale || r.look == RobotLook::Lost || r.look == RobotLook::Offline) {
-            painter->setPen(QPen(colour, 1.5, Qt::DashLine));
-            painter->setBrush(Qt::NoBrush);
-            painter->drawEllipse(at, 15, 15);
-        }
         if (crowded && ++labelled > kMaxLabelledRobots)
             continue;
         auto label = m_labels.find(r.id);
@@ -118,6 +104,37 @@ void RobotLayerItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* op
         painter->drawStaticText(box.topLeft() + QPointF(3, 1), *label);
     }
     painter->restore();
+}
+
+const QPixmap& RobotLayerItem::bodySprite(RobotLook look, int bucket, qreal devicePixelRatio) {
+    const quint64 key =
+        (quint64(std::lround(devicePixelRatio * 100)) << 16) | (quint64(look) << 8) | quint64(bucket);
+    auto it = m_sprites.find(key);
+    if (it != m_sprites.end())
+        return *it;
+    // A round body with a pointed nose, the shape of a small AMR from above; a dashed ring when stale.
+    constexpr int kSide = 40;
+    QPixmap sprite(QSize(kSide, kSide) * devicePixelRatio);
+    sprite.setDevicePixelRatio(devicePixelRatio);
+    sprite.fill(Qt::transparent);
+    QPainter p(&sprite);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.translate(kSide / 2.0, kSide / 2.0);
+    const double heading = bucket * 2 * std::numbers::pi / kHeadings;
+    const double c = std::cos(heading), s = -std::sin(heading); // screen y points down
+    const auto rotate = [&](double x, double y) { return QPointF(c * x - s * y, s * x + c * y); };
+    const QColor colour = robotColor(look);
+    p.setPen(QPen(Qt::white, 1.5));
+    p.setBrush(colour);
+    p.drawEllipse(QPointF(), 10, 10);
+    p.drawPolygon(QPolygonF{rotate(17, 0), rotate(6, -6), rotate(6, 6)});
+    if (look == RobotLook::Stale || look == RobotLook::Lost || look == RobotLook::Offline) {
+        p.setPen(QPen(colour, 1.5, Qt::DashLine));
+        p.setBrush(Qt::NoBrush);
+        p.drawEllipse(QPointF(), 15, 15);
+    }
+    p.end();
+    return *m_sprites.insert(key, sprite);
 }
 
 } // namespace waymark

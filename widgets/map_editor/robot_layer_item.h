@@ -4,6 +4,7 @@
 
 #include <QGraphicsItem>
 #include <QHash>
+#include <QPixmap>
 #include <QStaticText>
 #include <QTransform>
 
@@ -33,6 +34,13 @@ class RobotLayerItem : public QGraphicsItem {
 public:
     static constexpr int kMaxLabelledRobots = 150;
     static constexpr std::size_t kMaxTrailPoints = 120;
+    /// How many of each robot's latest trail points are drawn in a fleet of this size (a quarter in a crowd,
+    /// where a long trail is only clutter).
+    static constexpr std::size_t trailPointsDrawn(std::size_t robots) {
+        return robots > std::size_t(kMaxLabelledRobots) ? kMaxTrailPoints / 4 : kMaxTrailPoints;
+    }
+    /// Bodies are drawn from sprites rendered once per look and heading, in steps of 360° / kHeadings.
+    static constexpr int kHeadings = 72;
 
     /// `toScene` maps map-frame metres to scene units; `originYaw` turns map headings into scene ones.
     RobotLayerItem(QTransform toScene, double originYaw, QRectF bounds, QGraphicsItem* parent = nullptr);
@@ -45,11 +53,15 @@ public:
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
 private:
+    /// The body of a robot of this look facing `bucket` × 5° on screen, centred in the pixmap.
+    const QPixmap& bodySprite(RobotLook look, int bucket, qreal devicePixelRatio);
+
     QTransform m_toScene;
     double m_originYaw;
     QRectF m_bounds;
     std::vector<RobotMarker> m_robots;
     QHash<QString, QStaticText> m_labels;
+    QHash<quint64, QPixmap> m_sprites;
 };
 
 } // namespace waymark
