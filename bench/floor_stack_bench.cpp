@@ -7,6 +7,7 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QSurfaceFormat>
 #include <QTest>
 
@@ -114,9 +115,13 @@ void BM_FloorStack_6x4000x4000_Rotate(benchmark::State& state) {
         t.start();
         camera->Azimuth(3.0);
         if (state.range(4) != 0) {
-            // What the event loop does for a frame: paint (render, blit), compose into the window, flush.
-            view.glWidget()->update();
-            QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
+            // What the event loop does for a frame: from the request to the frame on screen (render,
+            // blit, swap).
+            QEventLoop presented;
+            QObject::connect(view.glWidget()->glWindow(), &QOpenGLWindow::frameSwapped, &presented,
+                             &QEventLoop::quit);
+            view.glWidget()->requestRender();
+            presented.exec(QEventLoop::ExcludeUserInputEvents);
         } else
             view.glWidget()->renderNow();
         frames.push_back(double(t.nsecsElapsed()) / 1e6);

@@ -3,12 +3,14 @@
 #include "fleet_dock.h"
 #include "main_window.h"
 
+#include "widgets/floor_stack/floor_stack_view.h"
 #include "widgets/floor_stack/vtk_gl_widget.h"
 #include "widgets/map_editor/map_view.h"
 #include "widgets/map_editor/route_panel.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QPainter>
 #include <QSurfaceFormat>
 #include <QTimer>
 
@@ -127,7 +129,14 @@ int runGui(int argc, char** argv) {
 
     // With simulated robots, the picture waits until they have been driving for a while.
     QTimer::singleShot(robots > 0 ? 8000 : 600, &window, [&] {
-        const bool ok = window.grab().save(parser.value(screenshot));
+        QPixmap picture = window.grab();
+        // The floor stack is a native window of its own, which a widget grab does not see.
+        if (FloorStackView* stack = window.floorStack(); stack && stack->isVisible()) {
+            QPainter painter(&picture);
+            VtkGlWidget* gl = stack->glWidget();
+            painter.drawImage(QRect(gl->mapTo(&window, QPoint()), gl->size()), gl->grabFrame());
+        }
+        const bool ok = picture.save(parser.value(screenshot));
         std::fprintf(ok ? stdout : stderr, "%s %s\n", ok ? "wrote" : "cannot write",
                      qPrintable(parser.value(screenshot)));
         app.exit(ok ? 0 : 2);

@@ -1,4 +1,4 @@
-// The floor stack widget under Xvfb: VTK really renders into the QOpenGLWidget (not black), the scene
+// The floor stack widget under Xvfb: VTK really renders into its QOpenGLWindow (not black), the scene
 // follows the document item by item, a click on a pin picks the POI, camera presets.
 #include "screenshot.h"
 
@@ -44,11 +44,7 @@ struct Shown {
         EXPECT_TRUE(QTest::qWaitForWindowExposed(&view));
         QTest::qWait(50);
     }
-    QImage grab() {
-        view.glWidget()->update();
-        QCoreApplication::processEvents();
-        return view.glWidget()->grabFramebuffer();
-    }
+    QImage grab() { return view.glWidget()->grabFrame(); }
     /// Display position (device pixels, y up) of a world point.
     std::pair<int, int> display(const glm::dvec3& p) {
         auto c = vtkSmartPointer<vtkCoordinate>::New();
@@ -133,9 +129,10 @@ TEST(FloorStackView, ClickingAPinPicksThePoi) {
     EXPECT_TRUE(s.view.poiAt(2, 2).isEmpty());
 
     QSignalSpy picked(&s.view, &FloorStackView::poiPicked);
-    const qreal dpr = s.view.glWidget()->devicePixelRatioF();
-    const QPoint widgetPoint(int(x / dpr), int(s.view.glWidget()->height() - y / dpr));
-    QTest::mouseClick(s.view.glWidget(), Qt::LeftButton, {}, widgetPoint);
+    QWindow* gl = s.view.glWidget()->glWindow();
+    const qreal dpr = gl->devicePixelRatio();
+    const QPoint windowPoint(int(x / dpr), int(gl->height() - y / dpr));
+    QTest::mouseClick(gl, Qt::LeftButton, {}, windowPoint);
     ASSERT_EQ(picked.count(), 1);
     EXPECT_EQ(picked.at(0).at(0).toString(), id);
 }
@@ -195,13 +192,14 @@ TEST(FloorStackView, DraggingRendersAtHalfSizeWithoutMarkerNames) {
     };
     const int still = visibleLabels();
     const int fullWidth = s.view.glWidget()->renderWindow()->GetSize()[0];
-    const QPoint centre = s.view.glWidget()->rect().center();
-    QTest::mousePress(s.view.glWidget(), Qt::LeftButton, {}, centre);
+    QWindow* gl = s.view.glWidget()->glWindow();
+    const QPoint centre = QRect(QPoint(), gl->size()).center();
+    QTest::mousePress(gl, Qt::LeftButton, {}, centre);
     EXPECT_TRUE(s.view.glWidget()->isInteracting());
     EXPECT_EQ(s.view.glWidget()->renderWindow()->GetSize()[0], fullWidth / 2);
     EXPECT_EQ(visibleLabels(), 2); // the floors' names only
-    QTest::mouseMove(s.view.glWidget(), centre + QPoint(80, 30));
-    QTest::mouseRelease(s.view.glWidget(), Qt::LeftButton, {}, centre + QPoint(80, 30));
+    QTest::mouseMove(gl, centre + QPoint(80, 30));
+    QTest::mouseRelease(gl, Qt::LeftButton, {}, centre + QPoint(80, 30));
     EXPECT_FALSE(s.view.glWidget()->isInteracting());
     EXPECT_EQ(s.view.glWidget()->renderWindow()->GetSize()[0], fullWidth);
     EXPECT_EQ(visibleLabels(), still);

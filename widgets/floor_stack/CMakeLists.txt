@@ -1,6 +1,6 @@
 # The 2.1D floor stack (VTK) and the floors-from-pressure user interface.
 #   waymark_floor_scene: the VTK scene and headless rendering (no Qt Widgets): used by the command line.
-#   waymark_floor_stack: the widgets — the VTK view hosted in a QOpenGLWidget, the pressure plot, the
+#   waymark_floor_stack: the widgets — the VTK view hosted in a QOpenGLWindow, the pressure plot, the
 #                        import dialog.
 # VTK's own Qt support (GUISupportQt) is built for Qt 5: never link it; the bridge is vtk_gl_widget.
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMath
@@ -31,6 +31,7 @@ add_library(waymark_floor_stack STATIC
     floor_stack_view.cpp
     pressure_plot.cpp
     vtk_gl_widget.cpp
+    vtk_gl_window.cpp
 )
 target_link_libraries(waymark_floor_stack PUBLIC waymark_floor_scene Qt6::Widgets Qt6::OpenGLWidgets Qt6::Charts)
 waymark_defaults(waymark_floor_stack)

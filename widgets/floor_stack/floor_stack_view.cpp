@@ -101,7 +101,7 @@ FloorStackView::FloorStackView(Document* document, QWidget* parent)
     connect(m_labels, &QCheckBox::toggled, this, [this] { applyOptions(); });
     connect(document, &Document::changed, this, [this](const Change& change) {
         m_scene->apply(m_document->project(), change);
-        m_gl->update();
+        m_gl->requestRender();
     });
     connect(m_gl, &VtkGlWidget::interactingChanged, this, [this](bool on) { m_scene->setInteracting(on); });
     connect(m_gl, &VtkGlWidget::clicked, this, [this](int x, int y) {
@@ -122,28 +122,28 @@ void FloorStackView::applyOptions() {
     m_exaggerationLabel->setText(
         QStringLiteral("×%1").arg(o.exaggeration, 0, 'f', o.exaggeration < 10 ? 1 : 0));
     m_scene->setOptions(m_document->project(), o);
-    m_gl->update();
+    m_gl->requestRender();
 }
 
 void FloorStackView::setRoute(std::vector<StackRouteLeg> route) {
     m_scene->setRoute(m_document->project(), std::move(route));
-    m_gl->update();
+    m_gl->requestRender();
 }
 
 void FloorStackView::setRobots(std::vector<StackRobot> robots) {
     m_scene->setRobots(std::move(robots));
-    m_gl->update();
+    m_gl->requestRender();
 }
 
 void FloorStackView::setSelectedPoi(const QString& poiId) {
     m_scene->setSelectedPoi(m_document->project(), poiId);
-    m_gl->update();
+    m_gl->requestRender();
 }
 
 void FloorStackView::setCamera(CameraPreset preset) {
     m_camera = preset;
     m_scene->applyCamera(preset);
-    m_gl->update();
+    m_gl->requestRender();
 }
 
 void FloorStackView::setExaggeration(double factor) {
