@@ -26,7 +26,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(Mosquitto REQUIRED IMPORTED_TARGET libmosquitto)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-# Only the modules we use: plain ${OpenCV_LIBS} pulls highgui, which loads Qt5 into the process.
+# Only the modules we use: plain ${OpenCV_LIBS} pulls OpenCV's GUI module, which loads Qt 5 into the process.
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs aruco)
 # Doorplate codes: libdmtx and libqrencode encode, zxing-cpp decodes.
 find_package(PkgConfig REQUIRED)

@@ -38,7 +38,7 @@ add_library(waymark_io STATIC
     topology_export.cpp
 )
 # Codes: libdmtx and libqrencode encode, zxing-cpp (and libdmtx) decode, OpenCV's aruco draws and finds
-# ceiling markers (only core, imgproc and aruco: highgui would load Qt5). Qt6::Svg for SVG output and
+# ceiling markers (only core, imgproc and aruco: the GUI module would load Qt 5). Qt6::Svg for SVG output and
 # logos, Qt6::Concurrent to verify plates on all cores.
 # MQTT through libmosquitto, the socket link through Qt6::WebSockets.
 target_link_libraries(waymark_io PUBLIC waymark_model Qt6::Core Qt6::Gui Qt6::Network Qt6::WebSockets

@@ -134,9 +134,8 @@ add_dependencies(waymark_fleet_sim_cli_tests waymark waymark-sim)
 target_compile_definitions(waymark_fleet_sim_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:waymark>"
                                                                WAYMARK_SIM="$<TARGET_FILE:waymark-sim>")
 
-# Qt 5 must stay out of the process (VTK's and OpenCV's Debian packages pull it in as dependencies).
+# Only Qt 6 in the process (VTK's and OpenCV's Debian packages pull the older Qt in as dependencies).
 foreach(target waymark waymark_floor_stack_tests)
-    add_test(NAME no_qt5_in_${target}
-             COMMAND /bin/sh -c "ldd \"$1\" | grep -q libQt6Core && ! ldd \"$1\" | grep libQt5" sh
-                     $<TARGET_FILE:${target}>)
+    add_test(NAME only_qt6_in_${target}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_single_qt.sh $<TARGET_FILE:${target}>)
 endforeach()

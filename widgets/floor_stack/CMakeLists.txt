@@ -2,7 +2,7 @@
 #   waymark_floor_scene: the VTK scene and headless rendering (no Qt Widgets): used by the command line.
 #   waymark_floor_stack: the widgets — the VTK view hosted in a QOpenGLWindow, the pressure plot, the
 #                        import dialog.
-# VTK's own Qt support (GUISupportQt) is built for Qt 5: never link it; the bridge is vtk_gl_widget.
+# VTK's own Qt support module is built for Qt 5: never link it; the bridge is vtk_gl_window.
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMath
              CommonTransforms FiltersCore FiltersSources RenderingCore RenderingOpenGL2 RenderingFreeType
              InteractionStyle)
