@@ -7,6 +7,7 @@
 
 #include <sys/prctl.h>
 
+#include <algorithm>
 #include <csignal>
 
 namespace waymark {
@@ -33,8 +34,8 @@ SimulatedFleet::SimulatedFleet(QObject* parent)
         const QString why = status == QProcess::CrashExit
                                 ? QStringLiteral("the fleet simulator crashed")
                                 : QStringLiteral("the fleet simulator stopped (exit code %1)").arg(code);
-        const QString tail =
-            QString::fromUtf8(m_errors).trimmed().split(QLatin1Char('\n')).mid(-3).join(QLatin1Char(' '));
+        const QStringList lines = QString::fromUtf8(m_errors).trimmed().split(QLatin1Char('\n'));
+        const QString tail = lines.mid(std::max<qsizetype>(0, lines.size() - 3)).join(QLatin1Char(' '));
         Q_EMIT failed(tail.isEmpty() ? why : why + QStringLiteral(": ") + tail);
     });
     connect(&m_process, &QProcess::errorOccurred, this, [this](QProcess::ProcessError error) {
