@@ -36,7 +36,9 @@ QString MqttSimTransport::describe() const {
 }
 
 void MqttSimTransport::watch(LinkStatus& status) {
-    connect(&status, &LinkStatus::changed, this, [this, &status] {
+    // The status is the context: changes are queued from the client's thread, and those still pending
+    // when a connection is closed go with its status instead of reaching a deleted one.
+    connect(&status, &LinkStatus::changed, &status, [this, &status] {
         status.markSeen();
         const LinkStatus::State state = status.state();
         if (state != LinkStatus::State::Reconnecting && state != LinkStatus::State::Error)

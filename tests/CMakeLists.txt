@@ -3,11 +3,14 @@ include(GoogleTest)
 
 set(WAYMARK_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
-# waymark_test(<name> SOURCES ... LIBS ... [WIDGETS] [MAIN main.cpp]): one GoogleTest executable, each
-# test registered with ctest. The default main is a QGuiApplication on the offscreen platform; WIDGETS
-# tests get a real QApplication (they need the X server ctest runs under); MAIN brings its own.
+# waymark_test(<name> SOURCES ... LIBS ... [WIDGETS] [OPENGL] [MAIN main.cpp]): one GoogleTest executable,
+# each test registered with ctest. The default main is a QGuiApplication on the offscreen platform;
+# WIDGETS tests get a real QApplication (they need the X server ctest runs under); MAIN brings its own.
+# OPENGL tests render with Mesa's software driver, whose allocations LeakSanitizer reports from a module
+# unloaded by then, which no suppression can name: under -DWAYMARK_SANITIZE=ON they run without leak
+# checking (memory errors are still caught).
 function(waymark_test name)
-    cmake_parse_arguments(ARG "WIDGETS" "MAIN" "SOURCES;LIBS" ${ARGN})
+    cmake_parse_arguments(ARG "WIDGETS;OPENGL" "MAIN" "SOURCES;LIBS" ${ARGN})
     add_executable(${name} ${ARG_SOURCES} ${ARG_MAIN})
     if(ARG_MAIN)
     elseif(ARG_WIDGETS)
@@ -19,8 +22,13 @@ function(waymark_test name)
     waymark_defaults(${name})
     # Discovered when ctest runs (under Xvfb), not at build time: widget tests need a display to list.
     # Under -DWAYMARK_SANITIZE=ON the display's D-Bus connection leaks inside libdbus, not in our code.
+    if(ARG_OPENGL)
+        set(environment "ASAN_OPTIONS=detect_leaks=0")
+    else()
+        set(environment "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan.supp")
+    endif()
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT
-                         "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan.supp")
+                         "${environment}")
 endfunction()
 
 # Test mains: a QGuiApplication on the offscreen platform (fonts and painting, no display), or a
@@ -111,10 +119,11 @@ waymark_test(waymark_floor_stack_tests
     SOURCES floor_stack/stack_layout_test.cpp floor_stack/floor_stack_view_test.cpp
             floor_stack/pressure_plot_test.cpp floor_stack/floor_import_dialog_test.cpp
             floor_stack/stack_image_test.cpp
+    OPENGL
     MAIN floor_stack/widget_test_main.cpp
     LIBS waymark_floor_stack waymark_sim waymark_io waymark_model Qt6::Widgets)
 
-waymark_test(waymark_floors_cli_tests
+waymark_test(waymark_floors_cli_tests OPENGL # render-stack
     SOURCES cli/floors_cli_test.cpp
     LIBS waymark_sim waymark_io)
 add_dependencies(waymark_floors_cli_tests waymark waymark-pressure-sim)

@@ -373,7 +373,8 @@ TEST(FleetSimulator, AnOrderIsDrivenNodeByNodeAcrossMapsAndFloors) {
     EXPECT_EQ(lastSequence, order.nodes.back().sequenceId);
     // It stood at the goal (on its map) before it went on.
     bool atGoal = false;
-    for (const auto& p : trails(r)[0])
+    const auto poses = trails(r); // held: a range-for over a temporary's element would dangle
+    for (const auto& p : poses.at(0))
         atGoal = atGoal || (p.mapId == goal->mapId && distanceTo(p, goal->pose) < 1e-3);
     EXPECT_TRUE(atGoal);
     EXPECT_NE(robot.orderId(), QStringLiteral("order-77")); // back to errands of its own
