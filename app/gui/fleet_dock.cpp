@@ -43,9 +43,10 @@ FleetDock::FleetDock(LiveSession* session, QWidget* parent)
     m_table->setSelectionMode(QAbstractItemView::SingleSelection);
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->verticalHeader()->hide();
-    // Columns are fitted when robots come or go, not on every update: fitting measures rows.
-    m_table->horizontalHeader()->setStretchLastSection(true);
+    // Columns are fitted when robots come or go, not on every update (fitting measures rows); the state,
+    // whose text changes most ("driving (warning: obstacleDetected)"), takes the room left.
     m_table->horizontalHeader()->setResizeContentsPrecision(100);
+    m_table->horizontalHeader()->setSectionResizeMode(FleetTableModel::StateColumn, QHeaderView::Stretch);
     m_table->setContextMenuPolicy(Qt::CustomContextMenu);
     auto* body = new QWidget;
     auto* layout = new QVBoxLayout(body);
