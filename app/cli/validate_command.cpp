@@ -2,7 +2,10 @@
 #include "cli_support.h"
 #include "commands.h"
 
+#include "topology_options.h"
+
 #include "model/project_validator.h"
+#include "model/topology_builder.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -14,23 +17,36 @@ int runValidate(const QStringList& args) {
     QCommandLineParser parser;
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the problems as JSON."));
     parser.addOption(json);
+    const QCommandLineOption strict(
+        QStringLiteral("strict"), QStringLiteral("Warnings fail too (exit 1): for CI checks of a project."));
+    parser.addOption(strict);
+    const TopologyOptions topologyOptions;
+    topologyOptions.addTo(parser);
     parser.addPositionalArgument(QStringLiteral("project"),
                                  QStringLiteral("A Waymark project file (.waymark)."));
     if (auto code = parseArguments(
             parser, "validate",
             QStringLiteral("Checks a project: map files present and readable, ids unique, POI "
                            "names unique, every annotation inside its map, every switching node "
-                           "placed, connectors joining floors. Exit 0 when valid (warnings "
-                           "allowed), 1 when not."),
+                           "placed, connectors joining floors; and the topology's problems (POIs "
+                           "that no grid path joins, nodes a robot cannot stand on, maps nothing "
+                           "joins), as the editor lists them. Exit 0 when valid (warnings allowed), 1 "
+                           "when not."),
             args, 1))
         return *code;
 
+    const auto rules = topologyOptions.read(parser, "validate");
+    if (!rules)
+        return UsageOrIo;
     int exitCode = Success;
     auto loaded = loadProject("validate", parser.positionalArguments().first(), exitCode);
     if (!loaded)
         return exitCode;
 
-    const std::vector<Problem> problems = validateProject(loaded->project);
+    std::vector<Problem> problems = validateProject(loaded->project);
+    for (const Problem& p : TopologyBuilder(rules->first).build(loaded->project).problems)
+        if (std::find(problems.begin(), problems.end(), p) == problems.end())
+            problems.push_back(p);
     const std::size_t errors =
         loaded->mapErrors.size() +
         std::size_t(std::count_if(problems.begin(), problems.end(),
@@ -66,7 +82,7 @@ int runValidate(const QStringList& args) {
               << project.switchingNodes.size() << " switching node(s), " << project.connectors.size()
               << " connector(s); " << errors << " error(s), " << warnings << " warning(s)\n";
     }
-    return errors == 0 ? Success : Failed;
+    return errors == 0 && (warnings == 0 || !parser.isSet(strict)) ? Success : Failed;
 }
 
 } // namespace waymark::cli

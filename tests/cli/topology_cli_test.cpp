@@ -329,3 +329,27 @@ TEST(AlignCommand, PrintsAndSavesFloorPlacements) {
         legMaps(parse(runCli(routeArgs(project, "Intensive Care Station", "AMA Entrance", {"--json"})).out)),
         (QStringList{"icu", "waiting", "offices", "ama"}));
 }
+
+TEST(TopologyCli, ValidateListsTheTopologysProblemsAndStrictFailsOnThem) {
+    const QString project = demo();
+    const CliResult clean = runCli({QStringLiteral("validate"), project, QStringLiteral("--strict")});
+    EXPECT_EQ(clean.exitCode, 0) << clean.out.toStdString();
+    EXPECT_TRUE(clean.out.contains(QStringLiteral("0 warning(s)")));
+    // A robot 2 m wide fits through none of the demo's doors: paths and nodes it cannot use are listed,
+    // as warnings (the project is still consistent), and --strict turns them into a failure.
+    const QStringList wide{QStringLiteral("validate"), project, QStringLiteral("--robot-radius"),
+                           QStringLiteral("2")};
+    const CliResult warned = runCli(wide);
+    EXPECT_EQ(warned.exitCode, 0);
+    EXPECT_TRUE(warned.out.contains(QStringLiteral("has no grid path on map"))) << warned.out.toStdString();
+    EXPECT_TRUE(warned.out.contains(QStringLiteral("closer to an obstacle"))) << warned.out.toStdString();
+    EXPECT_EQ(runCli(wide + QStringList{QStringLiteral("--strict")}).exitCode, 1);
+    const CliResult json = runCli(wide + QStringList{QStringLiteral("--json")});
+    const QJsonObject o = QJsonDocument::fromJson(json.out.toUtf8()).object();
+    EXPECT_TRUE(o[QStringLiteral("valid")].toBool());
+    EXPECT_GT(o[QStringLiteral("warnings")].toInt(), 0);
+    EXPECT_EQ(
+        runCli({QStringLiteral("validate"), project, QStringLiteral("--robot-radius"), QStringLiteral("x")})
+            .exitCode,
+        2);
+}
