@@ -100,6 +100,13 @@ RobotKey robotKey(int n) {
     return {QStringLiteral("waymark-sim"), QStringLiteral("robot-%1").arg(n)};
 }
 
+/// Listens on a free loopback port: the URL for `waymark-sim --link`, empty when it cannot listen.
+QString listenOnAnyPort(LiveLink& link) {
+    LinkServerSettings settings;
+    settings.port = 0;
+    return link.listen(settings) ? QString() : QStringLiteral("ws://127.0.0.1:%1").arg(link.listeningPort());
+}
+
 /// What the fleet model saw of the simulated robots while they ran: they all appear, on the project's
 /// maps only, change maps only at switching nodes (or through the elevator), and their batteries drain.
 void expectLiveFleet(FleetModel& fleet, Sim& sim, int robots) {
@@ -191,15 +198,13 @@ TEST(FleetSimCli, ThroughMosquittoIntoTheFleetModel) {
 TEST(FleetSimCli, ThroughTheSocketLinkIntoTheFleetModel) {
     FleetModel fleet;
     LiveLink link(fleet);
-    LinkServerSettings settings;
-    settings.port = 0;
-    ASSERT_FALSE(link.listen(settings));
-    Sim sim(simArgs({QStringLiteral("--link"), QStringLiteral("ws://127.0.0.1:%1").arg(link.listeningPort()),
-                     QStringLiteral("--robots"), QStringLiteral("4"), QStringLiteral("--speed"),
-                     QStringLiteral("2"), QStringLiteral("--rate"), QStringLiteral("2"),
-                     QStringLiteral("--time-scale"), QStringLiteral("10"), QStringLiteral("--duration"),
-                     QStringLiteral("150"), QStringLiteral("--seed"), QStringLiteral("3"),
-                     QStringLiteral("--battery-drain"), QStringLiteral("2")}));
+    const QString url = listenOnAnyPort(link);
+    ASSERT_FALSE(url.isEmpty());
+    Sim sim(simArgs({QStringLiteral("--link"), url, QStringLiteral("--robots"), QStringLiteral("4"),
+                     QStringLiteral("--speed"), QStringLiteral("2"), QStringLiteral("--rate"),
+                     QStringLiteral("2"), QStringLiteral("--time-scale"), QStringLiteral("10"),
+                     QStringLiteral("--duration"), QStringLiteral("150"), QStringLiteral("--seed"),
+                     QStringLiteral("3"), QStringLiteral("--battery-drain"), QStringLiteral("2")}));
     expectLiveFleet(fleet, sim, 4);
     EXPECT_EQ(fleet.counts().rejected, 0);
 }
@@ -257,11 +262,9 @@ TEST(FleetSimCli, AKilledSimulatorLeavesItsLastWillAStoppedOneSignsOff) {
 TEST(FleetSimCli, KillingTheSocketLinkSimulatorBreaksItsRobots) {
     FleetModel fleet;
     LiveLink link(fleet);
-    LinkServerSettings settings;
-    settings.port = 0;
-    ASSERT_FALSE(link.listen(settings));
-    Sim sim(simArgs({QStringLiteral("--link"), QStringLiteral("ws://127.0.0.1:%1").arg(link.listeningPort()),
-                     QStringLiteral("--robots"), QStringLiteral("2")}));
+    const QString url = listenOnAnyPort(link);
+    ASSERT_FALSE(url.isEmpty());
+    Sim sim(simArgs({QStringLiteral("--link"), url, QStringLiteral("--robots"), QStringLiteral("2")}));
     ASSERT_TRUE(waitFor([&] { return fleet.snapshot().size() == 2; }));
     sim.signal(SIGKILL);
     EXPECT_TRUE(waitFor([&] {
@@ -390,14 +393,12 @@ TEST(FleetSimCli, AnOrderSentOverMqttIsDriven) {
 TEST(FleetSimCli, AnOrderSentOverTheSocketLinkIsDriven) {
     FleetModel fleet;
     LiveLink link(fleet);
-    LinkServerSettings settings;
-    settings.port = 0;
-    ASSERT_FALSE(link.listen(settings));
-    Sim sim(simArgs({QStringLiteral("--link"), QStringLiteral("ws://127.0.0.1:%1").arg(link.listeningPort()),
-                     QStringLiteral("--robots"), QStringLiteral("2"), QStringLiteral("--speed"),
-                     QStringLiteral("2"), QStringLiteral("--rate"), QStringLiteral("2"),
-                     QStringLiteral("--time-scale"), QStringLiteral("8"), QStringLiteral("--error-rate"),
-                     QStringLiteral("0")}));
+    const QString url = listenOnAnyPort(link);
+    ASSERT_FALSE(url.isEmpty());
+    Sim sim(simArgs({QStringLiteral("--link"), url, QStringLiteral("--robots"), QStringLiteral("2"),
+                     QStringLiteral("--speed"), QStringLiteral("2"), QStringLiteral("--rate"),
+                     QStringLiteral("2"), QStringLiteral("--time-scale"), QStringLiteral("8"),
+                     QStringLiteral("--error-rate"), QStringLiteral("0")}));
     expectOrderDriven(fleet, link);
 }
 
