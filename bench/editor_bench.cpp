@@ -215,19 +215,9 @@ void BM_LiveFleetWindowFrame(benchmark::State& state) {
         fleet.apply(report);
         sims.push_back(s);
     }
-    // They have been driving a while: full trails (600 points, one every 5 cm).
+    // Every robot 6 cm on, with a visualization message (a trail point every 5 cm).
     qint64 sequence = 2;
-    for (int step = 0; step < 600; ++step, ++sequence)
-        for (Sim& s : sims) {
-            s.pose.x += 0.06 * std::cos(s.pose.theta);
-            s.pose.y += 0.06 * std::sin(s.pose.theta);
-            VisualizationReport v;
-            v.header = {sequence, QDateTime::currentDateTimeUtc(), QStringLiteral("2.0.0"), s.key};
-            v.position = AgvPosition{s.pose.x, s.pose.y, s.pose.theta, map->id, true};
-            fleet.apply(v);
-        }
-    std::vector<double> ms;
-    for (auto _ : state) {
+    const auto drive = [&] {
         for (Sim& s : sims) {
             s.pose.x += 0.06 * std::cos(s.pose.theta);
             s.pose.y += 0.06 * std::sin(s.pose.theta);
@@ -237,6 +227,12 @@ void BM_LiveFleetWindowFrame(benchmark::State& state) {
             fleet.apply(v);
         }
         ++sequence;
+    };
+    for (int step = 0; step < 600; ++step) // they have been driving a while: full 600-point trails
+        drive();
+    std::vector<double> ms;
+    for (auto _ : state) {
+        drive();
         QElapsedTimer timer;
         timer.start();
         window.liveSession()->publish();

@@ -11,26 +11,6 @@
 
 namespace waymark {
 
-QString describeRobotState(const RobotStatus& r, Liveness liveness, qint64 nowMs) {
-    if (r.connection && *r.connection == ConnectionState::Offline)
-        return QStringLiteral("offline");
-    if (r.connection && *r.connection == ConnectionState::ConnectionBroken)
-        return QStringLiteral("connection broken");
-    if (liveness != Liveness::Live)
-        return QStringLiteral("%1 %2 s")
-            .arg(liveness == Liveness::Lost ? QStringLiteral("lost,") : QStringLiteral("stale,"))
-            .arg((nowMs - r.lastMessageMs) / 1000);
-    for (const RobotError& e : r.errors)
-        if (e.level == ErrorLevel::Fatal)
-            return QStringLiteral("FATAL: %1").arg(e.type);
-    QString state = r.charging  ? QStringLiteral("charging")
-                    : r.driving ? QStringLiteral("driving")
-                                : QStringLiteral("idle");
-    if (!r.errors.isEmpty())
-        state += QStringLiteral(" (warning: %1)").arg(r.errors.front().type);
-    return state;
-}
-
 FleetDock::FleetDock(LiveSession* session, QWidget* parent)
     : QDockWidget(QStringLiteral("Fleet"), parent)
     , m_session(session)

@@ -44,7 +44,4 @@ private:
     int m_sizedForRows = -1; ///< the row count the columns were last fitted to
 };
 
-/// A robot's state in a few words: "driving", "FATAL: emergencyStop", "stale 4 s", "offline".
-QString describeRobotState(const RobotStatus& robot, Liveness liveness, qint64 nowMs);
-
 } // namespace waymark

@@ -9,6 +9,9 @@ namespace waymark {
 
 class LiveSession;
 
+/// A robot's state in a few words: "driving", "FATAL: emergencyStop", "stale 4 s", "offline".
+QString describeRobotState(const RobotStatus& robot, Liveness liveness, qint64 nowMs);
+
 /// The Fleet dock's table: one row per robot of the session's latest snapshot (id, state, battery, map,
 /// floor, last seen). Cells are worked out when shown, and a refresh with the same robots is one
 /// dataChanged for the whole table: a thousand robots cost the GUI what the visible rows cost.

@@ -100,6 +100,17 @@ RobotKey robotKey(int n) {
     return {QStringLiteral("waymark-sim"), QStringLiteral("robot-%1").arg(n)};
 }
 
+/// Four fast robots for 150 simulated seconds (15 s of wall time), draining fast enough to see it.
+QStringList liveFleetRun() {
+    return {QStringLiteral("--robots"),        QStringLiteral("4"),
+            QStringLiteral("--speed"),         QStringLiteral("2"),
+            QStringLiteral("--rate"),          QStringLiteral("2"),
+            QStringLiteral("--time-scale"),    QStringLiteral("10"),
+            QStringLiteral("--duration"),      QStringLiteral("150"),
+            QStringLiteral("--seed"),          QStringLiteral("3"),
+            QStringLiteral("--battery-drain"), QStringLiteral("2")};
+}
+
 /// Listens on a free loopback port: the URL for `waymark-sim --link`, empty when it cannot listen.
 QString listenOnAnyPort(LiveLink& link) {
     LinkServerSettings settings;
@@ -185,12 +196,7 @@ TEST(FleetSimCli, ThroughMosquittoIntoTheFleetModel) {
     LiveLink link(fleet);
     ASSERT_FALSE(link.connectMqtt(mqttSettingsFor(broker, QStringLiteral("sim-test-mqtt"))));
     ASSERT_TRUE(waitFor([&] { return link.statuses().front()->state() == LinkStatus::State::Connected; }));
-    Sim sim(
-        simArgs({QStringLiteral("--mqtt"), broker.endpoint(), QStringLiteral("--robots"), QStringLiteral("4"),
-                 QStringLiteral("--speed"), QStringLiteral("2"), QStringLiteral("--rate"),
-                 QStringLiteral("2"), QStringLiteral("--time-scale"), QStringLiteral("10"),
-                 QStringLiteral("--duration"), QStringLiteral("150"), QStringLiteral("--seed"),
-                 QStringLiteral("3"), QStringLiteral("--battery-drain"), QStringLiteral("2")}));
+    Sim sim(simArgs(QStringList{QStringLiteral("--mqtt"), broker.endpoint()} + liveFleetRun()));
     expectLiveFleet(fleet, sim, 4);
     EXPECT_EQ(fleet.counts().rejected, 0);
 }
@@ -200,11 +206,7 @@ TEST(FleetSimCli, ThroughTheSocketLinkIntoTheFleetModel) {
     LiveLink link(fleet);
     const QString url = listenOnAnyPort(link);
     ASSERT_FALSE(url.isEmpty());
-    Sim sim(simArgs({QStringLiteral("--link"), url, QStringLiteral("--robots"), QStringLiteral("4"),
-                     QStringLiteral("--speed"), QStringLiteral("2"), QStringLiteral("--rate"),
-                     QStringLiteral("2"), QStringLiteral("--time-scale"), QStringLiteral("10"),
-                     QStringLiteral("--duration"), QStringLiteral("150"), QStringLiteral("--seed"),
-                     QStringLiteral("3"), QStringLiteral("--battery-drain"), QStringLiteral("2")}));
+    Sim sim(simArgs(QStringList{QStringLiteral("--link"), url} + liveFleetRun()));
     expectLiveFleet(fleet, sim, 4);
     EXPECT_EQ(fleet.counts().rejected, 0);
 }
