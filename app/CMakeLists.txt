@@ -1,10 +1,13 @@
 # The waymark executable: the command line (cli/) and, with a display, the editor window (gui/).
 add_library(waymark_cli STATIC
+    cli/annotate_command.cpp
     cli/cli.cpp
     cli/cli_support.cpp
+    cli/decode_command.cpp
     cli/doorplates_command.cpp
     cli/export_command.cpp
     cli/floors_command.cpp
+    cli/localize_command.cpp
     cli/map_info_command.cpp
     cli/monitor_command.cpp
     cli/markers_command.cpp
@@ -18,10 +21,12 @@ add_library(waymark_cli STATIC
     cli/topology_command.cpp
     cli/topology_options.cpp
 )
-target_link_libraries(waymark_cli PUBLIC waymark_floor_scene waymark_io waymark_model Qt6::Core Qt6::Gui)
+target_link_libraries(waymark_cli PUBLIC waymark_floor_scene waymark_io waymark_model Qt6::Core Qt6::Gui
+                      PRIVATE opencv_core opencv_imgcodecs)
 waymark_defaults(waymark_cli)
 
 add_library(waymark_gui STATIC
+    gui/annotate_run_dialog.cpp
     gui/annotations_dock.cpp
     gui/annotations_model.cpp
     gui/autosaver.cpp

@@ -2,6 +2,9 @@
 # line runs on a machine without a display.
 add_library(waymark_io STATIC
     aruco_marker.cpp
+    bounded_file.cpp
+    camera_calibration.cpp
+    code_detector.cpp
     code_reader.cpp
     code_symbol.cpp
     doorplate_layout.cpp
@@ -9,6 +12,7 @@ add_library(waymark_io STATIC
     doorplate_sheet.cpp
     doorplate_template_json.cpp
     doorplate_verifier.cpp
+    exploration_run.cpp
     grid_image.cpp
     json_fields.cpp
     map_image_renderer.cpp
@@ -20,6 +24,11 @@ add_library(waymark_io STATIC
     project_summary.cpp
     ros_map.cpp
     ros_map_yaml.cpp
+    run_annotation.cpp
+    run_scanner.cpp
+    square_pnp.cpp
+    text_fields.cpp
+    tum_trajectory.cpp
     live/json_schema.cpp
     live/link_client.cpp
     live/link_server.cpp
@@ -43,7 +52,7 @@ add_library(waymark_io STATIC
 # MQTT through libmosquitto, the socket link through Qt6::WebSockets.
 target_link_libraries(waymark_io PUBLIC waymark_model Qt6::Core Qt6::Gui Qt6::Network Qt6::WebSockets
                       PRIVATE yaml-cpp Qt6::Svg Qt6::Concurrent PkgConfig::libdmtx PkgConfig::libqrencode
-                              ZXing::ZXing opencv_core opencv_imgproc opencv_aruco PkgConfig::Mosquitto)
+                              ZXing::ZXing opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_aruco PkgConfig::Mosquitto)
 target_compile_definitions(waymark_io PRIVATE ZX_USE_UTF8)
 
 # The official VDA 5050 schemas, compiled in as text so that every message is checked against them.

@@ -55,4 +55,27 @@ std::vector<int> detectArucoMarkers(const QImage& image, const QString& dictiona
     return ids;
 }
 
+std::vector<ArucoSighting> findArucoMarkers(const cv::Mat& grey, const QString& dictionary) {
+    const ArucoDictionaryInfo* info = findArucoDictionary(dictionary);
+    if (!info || grey.empty())
+        return {};
+    static const cv::Ptr<cv::aruco::DetectorParameters> parameters = [] {
+        auto p = cv::aruco::DetectorParameters::create();
+        p->cornerRefinementMethod = cv::aruco::CORNER_REFINE_NONE; // refined by the caller
+        return p;
+    }();
+    std::vector<std::vector<cv::Point2f>> corners;
+    std::vector<int> ids;
+    cv::aruco::detectMarkers(grey, dictionaryFor(*info), corners, ids, parameters);
+    std::vector<ArucoSighting> found;
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        ArucoSighting s;
+        s.id = ids[i];
+        for (int k = 0; k < 4; ++k)
+            s.corners[std::size_t(k)] = {corners[i][std::size_t(k)].x, corners[i][std::size_t(k)].y};
+        found.push_back(s);
+    }
+    return found;
+}
+
 } // namespace waymark

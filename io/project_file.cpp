@@ -66,6 +66,16 @@ Poi readPoi(JsonFields& f) {
     poi.url = f.optionalString("url");
     poi.hours = f.optionalString("hours");
     poi.description = f.optionalString("description");
+    if (f.has("plate")) {
+        const QJsonArray a = f.array("plate");
+        bool numbers = a.size() == 4;
+        for (const QJsonValue& v : a)
+            numbers = numbers && v.isDouble();
+        if (numbers)
+            poi.plate = PlatePose{a[0].toDouble(), a[1].toDouble(), a[2].toDouble(), a[3].toDouble()};
+        else if (!f.failed())
+            f.fail(QStringLiteral("plate: expected [x, y, z, theta] (metres, radians)"));
+    }
     return poi;
 }
 
@@ -158,6 +168,8 @@ QJsonObject toJson(const Poi& p) {
     for (const auto& [key, value] : optional)
         if (!value->isEmpty())
             o.insert(QLatin1String(key), *value);
+    if (p.plate)
+        o.insert(QStringLiteral("plate"), QJsonArray{p.plate->x, p.plate->y, p.plate->z, p.plate->theta});
     return o;
 }
 
@@ -206,6 +218,12 @@ const std::vector<ProjectMigration>& projectMigrations() {
         // 1 -> 2: only additions, all optional; a version 1 document is a valid version 2 one.
         [](QJsonObject& root) -> Status {
             root.insert(QStringLiteral("version"), 2);
+            return std::nullopt;
+        },
+        // 2 -> 3: POIs may carry their measured doorplate pose ("plate"); a version 2 document is a valid
+        // version 3 one, but an older Waymark must not drop the plates when it saves, so it is refused there.
+        [](QJsonObject& root) -> Status {
+            root.insert(QStringLiteral("version"), 3);
             return std::nullopt;
         },
     };

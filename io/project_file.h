@@ -16,8 +16,9 @@ namespace waymark {
 /// Version 2 added edge-cost schedules (`schedules`, and `schedule` on maps and connectors), doorplate
 /// templates (`doorplate_templates`) and the pressure reference (`pressure_reference`); a version 1 file
 /// has none of them, which version 2 reads as "none" — and a build that reads only version 1 refuses
-/// version 2 files rather than silently dropping what it does not know on its next save.
-constexpr int kProjectFormatVersion = 2;
+/// version 2 files rather than silently dropping what it does not know on its next save. Version 3 added
+/// the measured doorplate pose of POIs (`plate`: [x, y, z, theta]).
+constexpr int kProjectFormatVersion = 3;
 
 /// One step of the migration chain: turns a document of version N into one of version N + 1.
 using ProjectMigration = std::function<Status(QJsonObject& root)>;

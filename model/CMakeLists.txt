@@ -1,6 +1,10 @@
 # Domain objects, the document and its undo commands, algorithms. No Qt Widgets: Qt6::Gui only for
 # QUndoStack (which Qt 6 keeps in QtGui).
 add_library(waymark_model STATIC
+    annotation_plan.cpp
+    code_fusion.cpp
+    code_localization.cpp
+    code_sighting.cpp
     connector.cpp
     document.cpp
     fleet_model.cpp
@@ -27,6 +31,7 @@ add_library(waymark_model STATIC
     router.cpp
     topology.cpp
     topology_builder.cpp
+    trajectory.cpp
     traversability_mask.cpp
     commands/object_commands.cpp
     commands/set_placement_command.cpp

@@ -67,6 +67,8 @@ std::optional<QVariant> readPoi(const Poi& p, Property property) {
     switch (property) {
     case Property::Pose:
         return QVariant::fromValue(p.pose);
+    case Property::Plate:
+        return p.plate ? QVariant::fromValue(*p.plate) : QVariant();
     case Property::MapId:
         return QVariant(p.mapId);
     case Property::Category:
@@ -89,6 +91,20 @@ bool writePoi(Poi& p, Property property, const QVariant& value) {
         if (const auto pose = asPose(value)) {
             p.pose = *pose;
             return true;
+        }
+        return false;
+    case Property::Plate:
+        if (!value.isValid()) {
+            p.plate.reset();
+            return true;
+        }
+        if (value.typeId() == qMetaTypeId<PlatePose>()) {
+            const auto plate = value.value<PlatePose>();
+            if (std::isfinite(plate.x) && std::isfinite(plate.y) && std::isfinite(plate.z) &&
+                std::isfinite(plate.theta)) {
+                p.plate = PlatePose{plate.x, plate.y, plate.z, normalizeAngle(plate.theta)};
+                return true;
+            }
         }
         return false;
     case Property::MapId:
@@ -329,6 +345,8 @@ QString toString(Property property) {
         return QStringLiteral("travel_time_s");
     case Property::Schedule:
         return QStringLiteral("schedule");
+    case Property::Plate:
+        return QStringLiteral("plate");
     }
     return {};
 }
@@ -379,6 +397,8 @@ QString displayName(Property property) {
         return QStringLiteral("Travel time (s)");
     case Property::Schedule:
         return QStringLiteral("Cost schedule");
+    case Property::Plate:
+        return QStringLiteral("Doorplate (measured)");
     }
     return {};
 }

@@ -39,6 +39,7 @@ enum class Property {
     NodeIds,
     TravelTimeS,
     Schedule, ///< a map's or connector's edge-cost schedule id; "" = none
+    Plate,    ///< a POI's measured doorplate pose (PlatePose); an invalid QVariant = none
 };
 
 QString toString(Property property);

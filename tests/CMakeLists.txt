@@ -148,3 +148,8 @@ foreach(target waymark waymark_floor_stack_tests)
     add_test(NAME only_qt6_in_${target}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_single_qt.sh $<TARGET_FILE:${target}>)
 endforeach()
+
+waymark_test(waymark_exploration_tests
+    SOURCES exploration/run_files_test.cpp exploration/code_detector_test.cpp exploration/code_pose_test.cpp
+            exploration/annotation_plan_test.cpp
+    LIBS waymark_io opencv_core opencv_imgproc)

@@ -24,7 +24,7 @@ std::optional<int> parseArguments(QCommandLineParser& parser, const char* comman
         out() << "\nExit codes: 0 success, 1 the input is bad or the check failed, 2 usage or I/O error.\n";
         return Success;
     }
-    if (parser.positionalArguments().size() != positionalCount) {
+    if (positionalCount >= 0 && parser.positionalArguments().size() != positionalCount) {
         err() << "waymark " << command << ": expected " << positionalCount << " argument(s), got "
               << parser.positionalArguments().size() << "\n(see waymark " << command << " --help)\n";
         return UsageOrIo;

@@ -13,7 +13,7 @@
 namespace waymark::cli {
 
 /// Parses a command's arguments. Prints help for --help, and the problem for bad usage. Returns the exit
-/// code to stop with, or nullopt to go on.
+/// code to stop with, or nullopt to go on. A negative `positionalCount` accepts any number.
 std::optional<int> parseArguments(QCommandLineParser& parser, const char* command, const QString& description,
                                   const QStringList& args, int positionalCount);
 

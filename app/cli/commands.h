@@ -17,5 +17,8 @@ int runRenderStack(const QStringList& args);
 int runRoute(const QStringList& args);
 int runTopology(const QStringList& args);
 int runAlign(const QStringList& args);
+int runAnnotate(const QStringList& args);
+int runDecode(const QStringList& args);
+int runLocalize(const QStringList& args);
 
 } // namespace waymark::cli

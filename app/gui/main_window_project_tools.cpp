@@ -1,5 +1,7 @@
 // The main window's tools that work on the whole project: the live topology and its overlays, the
-// route panel, the 3D floor stack, floors from a pressure log, map alignment and the doorplates.
+// route panel, the 3D floor stack, floors from a pressure log, annotation from an exploration run, map
+// alignment and the doorplates.
+#include "annotate_run_dialog.h"
 #include "annotations_dock.h"
 #include "connections_dock.h"
 #include "fleet_dock.h"
@@ -29,6 +31,11 @@ void MainWindow::createProjectMenu() {
     menu->addAction(QStringLiteral("&Floors from Pressure Log…"), this, [this] {
         FloorImportDialog dialog(m_document.get(), this);
         dialog.exec();
+    });
+    menu->addAction(QStringLiteral("A&nnotate from Exploration Run…"), this, [this] {
+        auto* dialog = new AnnotateRunDialog(this);
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        dialog->show();
     });
     menu->addAction(QStringLiteral("&Align Maps from Shared Tags"), this, [this] {
         const AlignmentResult result = alignMaps(m_document->project());

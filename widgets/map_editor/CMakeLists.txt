@@ -3,6 +3,7 @@ add_library(waymark_map_editor STATIC
     annotation_item.cpp
     grid_layer_item.cpp
     map_scene.cpp
+    exploration_overlay_item.cpp
     map_view.cpp
     route_panel.cpp
     robot_layer_item.cpp
