@@ -43,3 +43,11 @@ if(TARGET waymark_test_support)
     target_link_libraries(waymark_live_link_bench PRIVATE waymark_fleet_sim waymark_test_support benchmark::benchmark)
     waymark_defaults(waymark_live_link_bench)
 endif()
+
+# Issue #11: codes and their poses in exploration frames, beside zxing-cpp as ZXingReader calls it, and a
+# whole run annotated (frames from waymark-explore-sim; scripts/bench-exploration).
+add_executable(waymark_exploration_bench exploration_bench.cpp)
+target_link_libraries(waymark_exploration_bench PRIVATE waymark_io benchmark::benchmark ZXing::ZXing opencv_core
+                                                        opencv_imgcodecs)
+target_compile_definitions(waymark_exploration_bench PRIVATE ZX_USE_UTF8)
+waymark_defaults(waymark_exploration_bench)

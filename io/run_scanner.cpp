@@ -68,6 +68,25 @@ FrameResult processFrame(const RunFrame& frame, const CameraModel& camera, const
     return result;
 }
 
+struct Motion {
+    double speed = 0.0;    ///< m/s
+    double turnRate = 0.0; ///< rad/s
+};
+
+/// How fast the robot moved and turned around time t (over ±50 ms of its path).
+Motion motionAt(const Trajectory& path, double t) {
+    constexpr double h = 0.05;
+    const auto a = path.poseAt(std::max(path.startTime(), t - h), 1e9);
+    const auto b = path.poseAt(std::min(path.endTime(), t + h), 1e9);
+    if (!a || !b)
+        return {};
+    const double dt = std::min(path.endTime(), t + h) - std::max(path.startTime(), t - h);
+    if (dt <= 0)
+        return {};
+    const Eigen::AngleAxisd turn(a->linear().transpose() * b->linear());
+    return {(b->translation() - a->translation()).norm() / dt, std::abs(turn.angle()) / dt};
+}
+
 QString keyOf(const DetectedCode& code) {
     if (code.symbology == CodeSymbology::Aruco)
         return QStringLiteral("aruco:%1").arg(code.markerId);
@@ -168,6 +187,7 @@ Result<RunScan> scanExplorationRun(const ExplorationRun& run, const ScanOptions&
         const auto base = run.trajectory.poseAt(t, options.maxTimeGapS);
         if (!base)
             continue;
+        const Motion motion = motionAt(run.trajectory, t);
         bool used = false;
         for (const DetectedCode& code : r.codes) {
             const QString key = keyOf(code);
@@ -200,6 +220,11 @@ Result<RunScan> scanExplorationRun(const ExplorationRun& run, const ScanOptions&
             s.sidePx = code.sidePixels();
             s.candidates = solveSquarePose(s.corners, run.camera, sc.widthM);
             s.mapFromCamera = *base * run.rig.cameraInBase;
+            if (!s.candidates.empty()) {
+                // The image moves by f·(ω + v/d) pixels a second while the robot turns at ω and drives at v.
+                const double distance = std::max(0.1, s.candidates.front().cameraFromCode.translation().norm());
+                s.timingPx = run.camera.fx * options.timeUncertaintyS * (motion.turnRate + motion.speed / distance);
+            }
             sc.sightings.push_back(std::move(s));
             sc.imageCorners.push_back(code.corners);
             used = true;

@@ -125,8 +125,11 @@ Params refine(Params p, CodeMounting mounting, double width, const CameraModel& 
                        (2 * steps[j]);
         }
         Eigen::VectorXd w(r.size());
-        for (Eigen::Index i = 0; i < r.size(); ++i)
-            w[i] = std::abs(r[i]) <= kHuber ? 1.0 : kHuber / std::abs(r[i]);
+        for (Eigen::Index i = 0; i < r.size(); ++i) {
+            // Huber, times the sighting's weight: one pixel of corner noise against its timing error.
+            const double timing = sightings[std::size_t(used[std::size_t(i / 8)])].timingPx;
+            w[i] = (std::abs(r[i]) <= kHuber ? 1.0 : kHuber / std::abs(r[i])) / (1.0 + timing * timing);
+        }
         const Eigen::Matrix4d H = J.transpose() * w.asDiagonal() * J;
         const Eigen::Vector4d g = J.transpose() * (w.asDiagonal() * r);
         bool improved = false;

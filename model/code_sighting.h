@@ -30,6 +30,9 @@ struct CodeSighting {
     double sidePx = 0.0;   ///< the code's side length in the image
     std::vector<SquarePoseCandidate> candidates;
     Eigen::Isometry3d mapFromCamera = Eigen::Isometry3d::Identity(); ///< the robot's pose times the rig's
+    /// How far (pixels) the code's image may be off because the frame's time stamp is uncertain while the
+    /// robot moves or turns: a sighting taken while turning fast counts less.
+    double timingPx = 0.0;
 };
 
 /// The code's own frame in the map for a mounting and a yaw: x to the right as printed, y up as printed,

@@ -205,6 +205,9 @@ int runAnnotate(const QStringList& args) {
             {QStringLiteral("unplaced"), unplaced},
             {QStringLiteral("warnings"), warnings},
             {QStringLiteral("saved"), parser.isSet(save) && changed > 0},
+            // CPU seconds over all threads: reading and decoding the image files, finding the codes.
+            {QStringLiteral("cpu_seconds"), QJsonObject{{QStringLiteral("image_decoding"), scan.decodeSeconds},
+                                                        {QStringLiteral("detection"), scan.detectSeconds}}},
             {QStringLiteral("seconds"), seconds}};
         out() << QJsonDocument(root).toJson(QJsonDocument::Indented);
     } else {
