@@ -86,6 +86,16 @@ Error pgmError(const QString& path, const QString& location, const QString& mess
     return Error{path, location, message, {}};
 }
 
+Error sampleAboveMaxval(const QString& path, const QString& location, int x, int y, int value, int maxval) {
+    return pgmError(path, location,
+                    QStringLiteral("pixel (%1, %2) (column, row from the top) has the value %3, above the "
+                                   "maximum grey value %4 of the header")
+                        .arg(x)
+                        .arg(y)
+                        .arg(value)
+                        .arg(maxval));
+}
+
 Status readBinaryRaster(QFile& file, const QString& path, qint64 dataOffset, const PgmInfo& info,
                         PgmRowSink& sink) {
     const qint64 bytesPerSample = info.maxval > 255 ? 2 : 1;
@@ -106,11 +116,30 @@ Status readBinaryRaster(QFile& file, const QString& path, qint64 dataOffset, con
                 QStringLiteral("file ends inside the pixel data (row %1 of %2)").arg(y + 1).arg(info.height));
         for (int r = 0; r < rows; ++r) {
             const std::uint8_t* src = chunk.get() + r * rowBytes;
+            const qint64 rowOffset = dataOffset + qint64(y + r) * rowBytes;
             if (bytesPerSample == 1) {
+                // Sinks index tables of maxval + 1 entries: a larger sample must not reach them.
+                if (info.maxval < 255 && *std::max_element(src, src + info.width) > info.maxval) {
+                    const auto x = int(
+                        std::find_if(src, src + info.width, [&](std::uint8_t v) { return v > info.maxval; }) -
+                        src);
+                    return sampleAboveMaxval(path, QStringLiteral("byte %1").arg(rowOffset + x), x, y + r,
+                                             src[x], info.maxval);
+                }
                 sink.row8(y + r, src);
             } else {
-                for (int x = 0; x < info.width; ++x)
+                std::uint16_t top = 0;
+                for (int x = 0; x < info.width; ++x) {
                     row16[std::size_t(x)] = std::uint16_t(src[2 * x] << 8 | src[2 * x + 1]);
+                    top = std::max(top, row16[std::size_t(x)]);
+                }
+                if (top > info.maxval) {
+                    const auto x = int(std::find_if(row16.begin(), row16.end(),
+                                                    [&](std::uint16_t v) { return v > info.maxval; }) -
+                                       row16.begin());
+                    return sampleAboveMaxval(path, QStringLiteral("byte %1").arg(rowOffset + 2 * x), x, y + r,
+                                             row16[std::size_t(x)], info.maxval);
+                }
                 sink.row16(y + r, row16.data());
             }
         }
@@ -135,9 +164,8 @@ Status readAsciiRaster(ByteReader& in, const QString& path, const PgmInfo& info,
                 return pgmError(path, QStringLiteral("line %1").arg(line),
                                 QStringLiteral("expected a pixel value, found '%1'").arg(QChar(in.peek())));
             if (v > info.maxval)
-                return pgmError(
-                    path, QStringLiteral("line %1").arg(line),
-                    QStringLiteral("pixel value %1 exceeds the maximum %2").arg(v).arg(info.maxval));
+                return sampleAboveMaxval(path, QStringLiteral("line %1").arg(line), x, y, int(v),
+                                         info.maxval);
             row[std::size_t(x)] = std::uint16_t(v);
         }
         sink.row16(y, row.data());

@@ -120,7 +120,9 @@ bool looksLikePgm(const QString& path) {
     return magic == "P2" || magic == "P5";
 }
 
-/// Any other image format through QImage: colours averaged, alpha below opaque -> unknown (not in raw).
+/// Any other image format through QImage, as nav2's loader reads it (GraphicsMagick there): the shade is
+/// the mean of red, green and blue; in trinary an alpha channel is averaged in as a fourth channel
+/// (opaque = 1); in scale any pixel not fully opaque is unknown; raw ignores alpha.
 Result<OccupancyGrid> loadImageGrid(const QString& imagePath, const MapMetadata& metadata) {
     QImageReader reader(imagePath);
     reader.setAutoTransform(false);
@@ -131,7 +133,9 @@ Result<OccupancyGrid> loadImageGrid(const QString& imagePath, const MapMetadata&
     if (qint64(image.width()) * image.height() > kMaxPgmPixels)
         return Error{imagePath, {}, QStringLiteral("image is larger than %1 pixels").arg(kMaxPgmPixels), {}};
 
-    const bool alphaMeansUnknown = metadata.mode != MapMode::Raw && image.hasAlphaChannel();
+    const bool alpha = image.hasAlphaChannel();
+    const bool alphaAveraged = alpha && metadata.mode == MapMode::Trinary;
+    const bool alphaMeansUnknown = alpha && metadata.mode == MapMode::Scale;
     OccupancyGrid grid =
         OccupancyGrid::uninitialized(image.width(), image.height(), metadata.resolution, metadata.origin);
     const int h = image.height(), w = image.width();
@@ -152,71 +156,116 @@ Result<OccupancyGrid> loadImageGrid(const QString& imagePath, const MapMetadata&
         }
     } else if (image.depth() > 32) {
         image.convertTo(QImage::Format_RGBA64);
-        const auto lut = cellLookupTable(metadata, 3 * 65535);
+        const auto lut = cellLookupTable(metadata, 65535, alphaAveraged ? 4 : 3);
         for (int y = 0; y < h; ++y) {
             std::int8_t* dst = grid.row(h - 1 - y);
             const auto* src = reinterpret_cast<const QRgba64*>(image.constScanLine(y));
             for (int x = 0; x < w; ++x) {
                 const QRgba64 c = src[x];
-                dst[x] = alphaMeansUnknown && c.alpha() < 65535 ? OccupancyGrid::Unknown
-                                                                : lut[c.red() + c.green() + c.blue()];
+                const int sum = c.red() + c.green() + c.blue() + (alphaAveraged ? c.alpha() : 0);
+                dst[x] =
+                    alphaMeansUnknown && c.alpha() < 65535 ? OccupancyGrid::Unknown : lut[std::size_t(sum)];
             }
         }
     } else {
-        image.convertTo(image.hasAlphaChannel() ? QImage::Format_ARGB32 : QImage::Format_RGB32);
-        const auto lut = cellLookupTable(metadata, 3 * 255);
+        image.convertTo(alpha ? QImage::Format_ARGB32 : QImage::Format_RGB32);
+        const auto lut = cellLookupTable(metadata, 255, alphaAveraged ? 4 : 3);
         for (int y = 0; y < h; ++y) {
             std::int8_t* dst = grid.row(h - 1 - y);
             const auto* src = reinterpret_cast<const QRgb*>(image.constScanLine(y));
             for (int x = 0; x < w; ++x) {
                 const QRgb c = src[x];
-                dst[x] = alphaMeansUnknown && qAlpha(c) < 255 ? OccupancyGrid::Unknown
-                                                              : lut[qRed(c) + qGreen(c) + qBlue(c)];
+                const int sum = qRed(c) + qGreen(c) + qBlue(c) + (alphaAveraged ? qAlpha(c) : 0);
+                dst[x] =
+                    alphaMeansUnknown && qAlpha(c) < 255 ? OccupancyGrid::Unknown : lut[std::size_t(sum)];
             }
         }
     }
     return grid;
 }
 
-int greyOf(std::int8_t cell, MapMode mode) {
+/// nav2's map_saver grey for a cell; trinary compares with the thresholds in whole percent.
+int greyOf(std::int8_t cell, MapMode mode, int freePercent, int occupiedPercent) {
+    const bool known = cell >= 0 && cell <= 100;
     switch (mode) {
     case MapMode::Trinary:
-        if (cell == OccupancyGrid::Free)
+        if (!known)
+            return 205;
+        if (cell <= freePercent)
             return 254;
-        if (cell == OccupancyGrid::Occupied)
+        if (cell >= occupiedPercent)
             return 0;
         return 205;
     case MapMode::Scale:
         return int(std::lround(255.0 * (100 - std::clamp<int>(cell, 0, 100)) / 100.0));
     case MapMode::Raw:
-        return cell < 0 || cell > 100 ? 255 : cell;
+        return known ? cell : 255;
     }
     return 205;
 }
 
+/// nav2's map_saver checks (occupied <= 1, free >= 0, free < occupied), and that the three greys it writes
+/// read back as what they stand for: nav2's default free_thresh 0.25 would read 205 (p = 0.196) as free.
+Status checkTrinaryThresholds(const QString& yamlPath, const MapMetadata& meta) {
+    if (!(meta.occupiedThresh <= 1.0 && meta.freeThresh >= 0.0 && meta.freeThresh < meta.occupiedThresh))
+        return Error{yamlPath,
+                     QStringLiteral("thresholds"),
+                     QStringLiteral("need 0 <= free_thresh < occupied_thresh <= 1, got free_thresh %1 and "
+                                    "occupied_thresh %2")
+                         .arg(meta.freeThresh)
+                         .arg(meta.occupiedThresh),
+                     {}};
+    const auto lut = cellLookupTable(meta, 255);
+    struct Grey {
+        int value;
+        std::int8_t cell;
+        const char* name;
+    };
+    for (const Grey& g :
+         {Grey{254, OccupancyGrid::Free, "free"}, Grey{0, OccupancyGrid::Occupied, "occupied"},
+          Grey{205, OccupancyGrid::Unknown, "unknown"}})
+        if (lut[std::size_t(g.value)] != g.cell)
+            return Error{yamlPath,
+                         QStringLiteral("thresholds"),
+                         QStringLiteral("free_thresh %1 and occupied_thresh %2 would not read the %3 grey %4 "
+                                        "(p = %5) back as %3 (nav2 compares strictly)")
+                             .arg(meta.freeThresh)
+                             .arg(meta.occupiedThresh)
+                             .arg(QLatin1String(g.name))
+                             .arg(g.value)
+                             .arg((255 - g.value) / 255.0, 0, 'f', 5),
+                         {}};
+    return std::nullopt;
+}
+
 } // namespace
 
-std::vector<std::int8_t> cellLookupTable(const MapMetadata& m, int denominator) {
+std::vector<std::int8_t> cellLookupTable(const MapMetadata& m, int maxval, int channels) {
+    const int denominator = maxval * channels;
     std::vector<std::int8_t> lut(std::size_t(denominator) + 1);
-    for (int i = 0; i <= denominator; ++i) {
-        const double shade = double(i) / denominator; // 0 black .. 1 white
+    for (int sum = 0; sum <= denominator; ++sum) {
+        // nav2's order of operations (mean, then scaled to 0..1, then 1 - shade), so that a shade on a
+        // threshold compares as it does there.
+        // GraphicsMagick (16-bit quanta) holds an 8-bit sample v as 257 v: the same rounding here.
+        const int quantum = 65535 % maxval == 0 ? 65535 / maxval : 1;
+        const double shade =
+            double(sum) * quantum / channels / (double(maxval) * quantum); // 0 black .. 1 white
         std::int8_t cell;
         if (m.mode == MapMode::Raw) {
-            const long v = std::lround(shade * 255.0);
+            const double v = std::round(shade * 255.0);
             cell = v >= 0 && v <= 100 ? std::int8_t(v) : OccupancyGrid::Unknown;
         } else {
-            const double p = m.negate ? double(i) / denominator : double(denominator - i) / denominator;
-            if (p >= m.occupiedThresh)
+            const double p = m.negate ? shade : 1.0 - shade;
+            if (m.occupiedThresh < p)
                 cell = OccupancyGrid::Occupied;
-            else if (p <= m.freeThresh)
+            else if (p < m.freeThresh)
                 cell = OccupancyGrid::Free;
             else if (m.mode == MapMode::Trinary)
                 cell = OccupancyGrid::Unknown;
             else
-                cell =
-                    std::int8_t(std::lround((p - m.freeThresh) / (m.occupiedThresh - m.freeThresh) * 100.0));
+                cell = std::int8_t(std::rint((p - m.freeThresh) / (m.occupiedThresh - m.freeThresh) * 100.0));
         }
-        lut[std::size_t(i)] = cell;
+        lut[std::size_t(sum)] = cell;
     }
     return lut;
 }
@@ -250,7 +299,7 @@ Result<RosMap> loadRosMap(const QString& yamlPath) {
 }
 
 Status saveRosMap(const QString& yamlPath, const OccupancyGrid& grid, MapMode mode,
-                  const QString& imageFileName) {
+                  const QString& imageFileName, const MapSaveThresholds& thresholds) {
     if (grid.isEmpty())
         return Error{yamlPath, {}, QStringLiteral("cannot save an empty map"), {}};
     const QString imagePath = QFileInfo(QFileInfo(yamlPath).absoluteDir(), imageFileName).absoluteFilePath();
@@ -262,6 +311,21 @@ Status saveRosMap(const QString& yamlPath, const OccupancyGrid& grid, MapMode mo
                      QStringLiteral("scale mode marks unknown cells by transparency; save the image as .png"),
                      {}};
 
+    MapMetadata meta;
+    meta.image = imageFileName;
+    meta.resolution = grid.resolution();
+    meta.origin = grid.origin();
+    meta.mode = mode;
+    // Scale spans the whole range so that every value reads back; trinary keeps the caller's thresholds.
+    meta.occupiedThresh = mode == MapMode::Scale ? 1.0 : thresholds.occupied;
+    meta.freeThresh = mode == MapMode::Scale ? 0.0 : thresholds.free;
+    if (mode == MapMode::Trinary) {
+        if (Status s = checkTrinaryThresholds(yamlPath, meta))
+            return s;
+    }
+    const int freePercent = int(std::rint(meta.freeThresh * 100.0));
+    const int occupiedPercent = int(std::rint(meta.occupiedThresh * 100.0));
+
     const int w = grid.width(), h = grid.height();
     if (png) {
         const bool alpha = mode == MapMode::Scale;
@@ -270,7 +334,7 @@ Status saveRosMap(const QString& yamlPath, const OccupancyGrid& grid, MapMode mo
             const std::int8_t* src = grid.row(h - 1 - y);
             uchar* line = image.scanLine(y);
             for (int x = 0; x < w; ++x) {
-                const int g = greyOf(src[x], mode);
+                const int g = greyOf(src[x], mode, freePercent, occupiedPercent);
                 if (alpha)
                     reinterpret_cast<QRgb*>(line)[x] = qRgba(g, g, g, src[x] < 0 || src[x] > 100 ? 0 : 255);
                 else
@@ -286,21 +350,11 @@ Status saveRosMap(const QString& yamlPath, const OccupancyGrid& grid, MapMode mo
             const std::int8_t* src = grid.row(h - 1 - y);
             for (int x = 0; x < w; ++x)
                 image.pixels[std::size_t(y) * std::size_t(w) + std::size_t(x)] =
-                    std::uint16_t(greyOf(src[x], mode));
+                    std::uint16_t(greyOf(src[x], mode, freePercent, occupiedPercent));
         }
         if (Status s = writePgm(imagePath, image))
             return s;
     }
-
-    MapMetadata meta;
-    meta.image = imageFileName;
-    meta.resolution = grid.resolution();
-    meta.origin = grid.origin();
-    meta.mode = mode;
-    // Thresholds under which the grey levels just written read back to the same cells: 205 (unknown) is
-    // p = 0.19608, just above free_thresh 0.196; scale spans the whole range.
-    meta.occupiedThresh = mode == MapMode::Scale ? 1.0 : 0.65;
-    meta.freeThresh = mode == MapMode::Scale ? 0.0 : 0.196;
     return writeMapYaml(yamlPath, meta);
 }
 

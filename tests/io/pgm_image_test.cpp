@@ -86,11 +86,49 @@ TEST_F(PgmTest, BadHeaders) {
 TEST_F(PgmTest, AsciiErrorsNameTheLine) {
     const std::string big = errorFor("P2\n2 2\n10\n1 2\n3 11\n");
     EXPECT_NE(big.find("line 5"), std::string::npos) << big;
-    EXPECT_NE(big.find("exceeds the maximum 10"), std::string::npos) << big;
+    EXPECT_NE(big.find("pixel (1, 1)"), std::string::npos) << big;
+    EXPECT_NE(big.find("value 11, above the maximum grey value 10"), std::string::npos) << big;
     const std::string junk = errorFor("P2\n2 2\n10\n1 2\nx 4 5\n");
     EXPECT_NE(junk.find("line 5"), std::string::npos) << junk;
     const std::string shortFile = errorFor("P2\n3 3\n10\n1 2 3 4 5 6 7 8        \n");
     EXPECT_NE(shortFile.find("ends after 8 of 9"), std::string::npos) << shortFile;
+}
+
+TEST_F(PgmTest, SamplesAboveTheMaximumAreRefusedOnBothPaths) {
+    // The audit's file: 64 x 1, maxval 300, every sample 0xFFF0 (16-bit binary).
+    QByteArray wide("P5\n64 1\n300\n");
+    for (int i = 0; i < 64; ++i)
+        wide += QByteArray("\xff\xf0", 2);
+    const std::string w = errorFor(wide);
+    EXPECT_NE(w.find("bad.pgm"), std::string::npos) << w;
+    EXPECT_NE(w.find("pixel (0, 0)"), std::string::npos) << w;
+    EXPECT_NE(w.find("value 65520, above the maximum grey value 300"), std::string::npos) << w;
+
+    // The first offending pixel is named, with its byte offset: header 11 bytes, then row 1, sample 3.
+    QByteArray later("P5\n4 2\n300\n");
+    for (int v : {0, 1, 2, 300, 300, 299, 1, 301})
+        later += char(v >> 8), later += char(v & 0xff);
+    const std::string l = errorFor(later);
+    EXPECT_NE(l.find("byte 25"), std::string::npos) << l;
+    EXPECT_NE(l.find("pixel (3, 1)"), std::string::npos) << l;
+
+    // 8-bit samples above a maxval below 255.
+    const std::string narrow =
+        errorFor(QByteArray("P5\n3 2\n100\n") + QByteArray("\x00\x64\x10\x20\x65\xff", 6));
+    EXPECT_NE(narrow.find("byte 15"), std::string::npos) << narrow;
+    EXPECT_NE(narrow.find("pixel (1, 1)"), std::string::npos) << narrow;
+    EXPECT_NE(narrow.find("value 101, above the maximum grey value 100"), std::string::npos) << narrow;
+
+    // The same data in ASCII.
+    QByteArray ascii("P2\n64 1\n300\n");
+    for (int i = 0; i < 64; ++i)
+        ascii += "65520 ";
+    const std::string a = errorFor(ascii);
+    EXPECT_NE(a.find("pixel (0, 0)"), std::string::npos) << a;
+    EXPECT_NE(a.find("value 65520, above the maximum grey value 300"), std::string::npos) << a;
+
+    // Samples equal to maxval are fine.
+    EXPECT_EQ(errorFor(QByteArray("P5\n2 1\n100\n\x64\x00", 14)), "");
 }
 
 TEST_F(PgmTest, MissingFileIsAnIoError) {

@@ -42,12 +42,19 @@ protected:
 
 } // namespace
 
-TEST_F(RosMapTest, TrinaryThresholdsAreInclusive) {
-    // p = (255 - v) / 255. occupied_thresh 0.6 -> v <= 102 is occupied (p = 0.6 exactly at v = 102);
-    // free_thresh 0.2 -> v >= 204 is free (p = 0.2 exactly at v = 204).
+TEST_F(RosMapTest, TrinaryThresholdsAreStrictAsInNav2) {
+    // p = 1 - v / 255, in doubles as nav2 computes it. occupied_thresh 0.6: v = 102 gives p = 0.6 (the
+    // double nearest it, as the threshold), not above it, so unknown. free_thresh 0.2: v = 203 gives
+    // 0.2039 -> unknown; v = 204 gives 1 - 0.8 = 0.19999999999999996, just below the double 0.2 -> free.
     const QString yaml =
-        writeMap({0, 102, 103, 150, 203, 204, 254, 255}, "occupied_thresh: 0.6\nfree_thresh: 0.2\n");
-    EXPECT_EQ(cells(yaml), (std::vector<int>{100, 100, -1, -1, -1, 0, 0, 0}));
+        writeMap({0, 101, 102, 103, 150, 203, 204, 205, 255}, "occupied_thresh: 0.6\nfree_thresh: 0.2\n");
+    EXPECT_EQ(cells(yaml), (std::vector<int>{100, 100, -1, -1, -1, -1, 0, 0, 0}));
+    // 1 - 0.4 is exactly the double 0.6: on the threshold, so a threshold a hair lower makes it occupied.
+    EXPECT_EQ(cells(writeMap({102}, "occupied_thresh: 0.5999999999\nfree_thresh: 0.2\n")),
+              (std::vector<int>{100}));
+    // With 1.0 and 0.0 nothing is strictly beyond either: all unknown.
+    EXPECT_EQ(cells(writeMap({0, 255}, "occupied_thresh: 1.0\nfree_thresh: 0.0\n")),
+              (std::vector<int>{-1, -1}));
 }
 
 TEST_F(RosMapTest, NegateSwapsBlackAndWhite) {
@@ -104,19 +111,22 @@ TEST_F(RosMapTest, ImagePathsRelativeToTheYamlOrAbsolute) {
     EXPECT_TRUE(loadRosMap(path(QStringLiteral("abs.yaml"))));
 }
 
-TEST_F(RosMapTest, PngColoursAreAveragedAndTransparencyIsUnknown) {
+TEST_F(RosMapTest, PngAlphaIsAveragedInTrinaryAndUnknownInScale) {
     QImage img(4, 1, QImage::Format_ARGB32);
     img.setPixel(0, 0, qRgba(255, 255, 255, 255));
-    img.setPixel(1, 0, qRgba(255, 0, 0, 255));     // average 85 -> p = 0.667 -> occupied
-    img.setPixel(2, 0, qRgba(255, 255, 255, 100)); // transparent -> unknown
-    img.setPixel(3, 0, qRgba(250, 250, 240, 255)); // average 246.7 -> free
+    img.setPixel(1, 0, qRgba(255, 0, 0, 255));     // (255 + 0 + 0 + 255) / 4 -> p = 0.5
+    img.setPixel(2, 0, qRgba(255, 255, 255, 100)); // (3 * 255 + 100) / 4 -> p = 0.152
+    img.setPixel(3, 0, qRgba(0, 0, 0, 255));       // 255 / 4 -> p = 0.75
     ASSERT_TRUE(img.save(path(QStringLiteral("c.png"))));
-    writeFile(path(QStringLiteral("c.yaml")), "image: c.png\nresolution: 1\norigin: [0,0,0]\n"
-                                              "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
-    EXPECT_EQ(cells(path(QStringLiteral("c.yaml"))), (std::vector<int>{0, 100, -1, 0}));
-    writeFile(path(QStringLiteral("c.yaml")), "image: c.png\nresolution: 1\norigin: [0,0,0]\nmode: raw\n"
-                                              "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
-    EXPECT_EQ(cells(path(QStringLiteral("c.yaml"))), (std::vector<int>{-1, 85, -1, -1})); // raw ignores alpha
+    const QByteArray head =
+        "image: c.png\nresolution: 1\norigin: [0,0,0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    writeFile(path(QStringLiteral("c.yaml")), head);
+    EXPECT_EQ(cells(path(QStringLiteral("c.yaml"))), (std::vector<int>{0, -1, 0, 100}));
+    // Scale: the colours alone ((255 + 0 + 0) / 3 -> p = 0.667), the translucent pixel unknown.
+    writeFile(path(QStringLiteral("c.yaml")), head + "mode: scale\n");
+    EXPECT_EQ(cells(path(QStringLiteral("c.yaml"))), (std::vector<int>{0, 100, -1, 100}));
+    writeFile(path(QStringLiteral("c.yaml")), head + "mode: raw\n");
+    EXPECT_EQ(cells(path(QStringLiteral("c.yaml"))), (std::vector<int>{-1, 85, -1, 0})); // raw ignores alpha
 }
 
 TEST_F(RosMapTest, SaveAndLoadRoundTripsEveryMode) {
