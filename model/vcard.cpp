@@ -93,6 +93,30 @@ std::optional<QString> parseNameAndParams(const QString& head, VCardProperty& pr
     return std::nullopt;
 }
 
+/// RFC 2425 §5.8.1 (vCard 3.0's line rule): a content line longer than 75 octets is folded into
+/// physical lines of at most 75 octets (CRLF, then a space that belongs to no value), between characters
+/// -- never inside a UTF-8 sequence or a surrogate pair.
+QString folded(const QString& line) {
+    constexpr int kMaxOctets = 75;
+    QString out;
+    out.reserve(line.size() + line.size() / 24);
+    int octets = 0;
+    for (qsizetype i = 0; i < line.size();) {
+        const bool pair =
+            line.at(i).isHighSurrogate() && i + 1 < line.size() && line.at(i + 1).isLowSurrogate();
+        const char32_t cp = pair ? QChar::surrogateToUcs4(line.at(i), line.at(i + 1)) : line.at(i).unicode();
+        const int n = cp < 0x80 ? 1 : cp < 0x800 ? 2 : cp < 0x10000 ? 3 : 4; // a lone surrogate: U+FFFD
+        if (octets + n > kMaxOctets) {
+            out += kCrLf + QLatin1Char(' ');
+            octets = 1;
+        }
+        out += line.mid(i, pair ? 2 : 1);
+        octets += n;
+        i += pair ? 2 : 1;
+    }
+    return out;
+}
+
 } // namespace
 
 const VCardProperty* VCard::find(const QString& name) const {
@@ -145,26 +169,26 @@ QString unescapeVCardText(const QString& text) {
 QString toVCardText(const VCard& card) {
     QString text = QStringLiteral("BEGIN:VCARD") + kCrLf + QStringLiteral("VERSION:3.0") + kCrLf;
     for (const VCardProperty& p : card.properties) {
-        text += p.name;
+        QString line = p.name;
         for (const auto& [key, values] : p.params) {
             QStringList quoted;
             for (const QString& v : values)
                 quoted << quoteParamValue(v);
-            text += QLatin1Char(';') + key + QLatin1Char('=') + quoted.join(QLatin1Char(','));
+            line += QLatin1Char(';') + key + QLatin1Char('=') + quoted.join(QLatin1Char(','));
         }
-        text += QLatin1Char(':');
+        line += QLatin1Char(':');
         if (isUri(p.name)) {
             // A line break would end the property; a URI carries it percent-encoded.
-            text += p.values.join(QString())
+            line += p.values.join(QString())
                         .replace(QLatin1Char('\r'), QStringLiteral("%0D"))
                         .replace(QLatin1Char('\n'), QStringLiteral("%0A"));
         } else {
             QStringList escaped;
             for (const QString& v : p.values)
                 escaped << escapeVCardText(v);
-            text += escaped.join(QLatin1Char(';'));
+            line += escaped.join(QLatin1Char(';'));
         }
-        text += kCrLf;
+        text += folded(line) + kCrLf;
     }
     return text + QStringLiteral("END:VCARD") + kCrLf;
 }

@@ -38,8 +38,9 @@ QString escapeVCardText(const QString& text);
 /// The inverse of escapeVCardText; "\N" is accepted as a line break too.
 QString unescapeVCardText(const QString& text);
 
-/// The vCard as text: CRLF line ends, no line folding (a code has no line length limit, and every
-/// reader unfolds anyway), text values escaped. Properties of type uri (URL) are written verbatim.
+/// The vCard as text: CRLF line ends, lines longer than 75 octets (UTF-8) folded as RFC 2425 §5.8.1
+/// says (CRLF + space, between characters), text values escaped. Properties of type uri (URL) are
+/// written verbatim.
 QString toVCardText(const VCard& card);
 
 /// Parses one vCard 3.0. Unfolds lines (CRLF or LF followed by a space or tab), accepts LF line ends,

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace waymark;
 
 namespace {
@@ -21,6 +23,10 @@ std::vector<Doorplate> demoPlates(const DoorplateTemplate& t = defaultDoorplateT
 } // namespace
 
 TEST(DoorplateVerifier, DemoPlatesReadBackWithBothReaders) {
+    // Their vCards have lines over 75 octets, folded (RFC 2425 §5.8.1): the codes carry the folded text.
+    const std::vector<Doorplate> all = demoPlates();
+    EXPECT_TRUE(
+        std::any_of(all.begin(), all.end(), [](const Doorplate& p) { return p.payload.contains("\r\n "); }));
     for (CodeReader reader : {CodeReader::Zxing, CodeReader::Libdmtx}) {
         std::vector<Doorplate> plates = demoPlates();
         VerifyOptions options;

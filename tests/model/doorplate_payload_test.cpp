@@ -1,6 +1,14 @@
 #include "model/doorplate_payload.h"
 #include "model/vcard.h"
 
+#include "support/test_files.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+
 #include <gtest/gtest.h>
 
 using namespace waymark;
@@ -119,4 +127,46 @@ TEST(DoorplatePayload, FormatsWidths) {
     EXPECT_EQ(formatWidthMm(12.25), QStringLiteral("12.25"));
     EXPECT_EQ(formatWidthMm(12.254), QStringLiteral("12.25"));
     EXPECT_EQ(formatWidthMm(100.0), QStringLiteral("100"));
+}
+
+TEST(DoorplatePayload, LongFieldsAreFoldedAndAnIndependentReaderReadsThem) {
+    // A phone-like reader: python3-vobject (contact apps' and CardDAV servers' parser), which unfolds.
+    Poi poi = xray();
+    poi.name = QStringLiteral("Røntgen og ultralyd, Bispebjerg 😷 afsnit for billeddiagnostik øst");
+    poi.url = QStringLiteral("https://hospital.example/afdelinger/billeddiagnostik/røntgen-og-ultralyd");
+    poi.description = QStringLiteral("Henvendelse i skranken ved indgang 7; ring på klokken og vent, "
+                                     "så kommer en sygeplejerske og henter dig. Tak!");
+    Project project;
+    project.name = QStringLiteral("Bispebjerg Hospital, building 60");
+    const DoorplatePayload p = payloadForPoi(project, poi, 40.0);
+    const QString text = doorplatePayloadText(p);
+    for (const QByteArray& line : text.toUtf8().split('\n'))
+        EXPECT_LE(line.size(), 76) << line.toStdString(); // 75 octets and the CR
+    EXPECT_TRUE(text.contains(QStringLiteral("\r\n "))) << "nothing was folded";
+
+    const auto back = parseDoorplatePayload(text);
+    ASSERT_TRUE(back.ok()) << back.error().toString().toStdString();
+    EXPECT_EQ(back.value(), p);
+
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("plate.vcf"));
+    test::writeFile(file, text.toUtf8());
+    QProcess python;
+    python.start(QStringLiteral("/usr/bin/python3"),
+                 {test::sourcePath(QStringLiteral("tests/model/read_vcard.py")), file});
+    ASSERT_TRUE(python.waitForFinished(30000));
+    ASSERT_EQ(python.exitCode(), 0) << python.readAllStandardError().toStdString();
+    const QJsonObject read = QJsonDocument::fromJson(python.readAllStandardOutput()).object();
+    auto first = [&](const char* name) { return read.value(QLatin1String(name)).toArray().at(0); };
+    EXPECT_EQ(first("FN").toString(), poi.name);
+    EXPECT_EQ(first("N").toArray().at(0).toString(), poi.name);
+    EXPECT_EQ(first("ORG").toArray().at(0).toString(), project.name);
+    EXPECT_EQ(first("ORG").toArray().at(1).toString(), poi.department);
+    EXPECT_EQ(first("ADR").toArray().at(1).toString(), poi.room);
+    EXPECT_EQ(first("TEL").toString(), poi.phone);
+    EXPECT_EQ(first("EMAIL").toString(), poi.email);
+    EXPECT_EQ(first("URL").toString(), poi.url);
+    EXPECT_EQ(first("NOTE").toString(), QStringLiteral("Hours: %1\n%2").arg(poi.hours, poi.description));
+    EXPECT_EQ(first("X-WAYMARK-POI").toString(), poi.id);
+    EXPECT_EQ(first("X-WAYMARK-WIDTH-MM").toString(), QStringLiteral("40"));
 }

@@ -93,3 +93,69 @@ TEST(VCard, ErrorsNameTheLine) {
             << c.text.toStdString() << " -> " << parsed.error().message.toStdString();
     }
 }
+
+namespace {
+
+/// The physical lines of a vCard's UTF-8 bytes (CRLF removed).
+std::vector<QByteArray> physicalLines(const QString& text) {
+    std::vector<QByteArray> lines;
+    for (const QByteArray& l : text.toUtf8().split('\n'))
+        if (!l.isEmpty())
+            lines.push_back(l.endsWith('\r') ? l.chopped(1) : l);
+    return lines;
+}
+
+bool isWholeUtf8(const QByteArray& bytes) {
+    const QString decoded = QString::fromUtf8(bytes);
+    return !decoded.contains(QChar::ReplacementCharacter) && decoded.toUtf8() == bytes;
+}
+
+} // namespace
+
+TEST(VCard, FoldsLinesLongerThan75OctetsAsRfc2425Says) {
+    // The audit's case: a 124-character NOTE is a 129-octet content line ("NOTE:" + 124).
+    QString note;
+    while (note.size() < 124)
+        note += QStringLiteral("Opening hours 08-16 ");
+    note.truncate(124);
+    VCard card;
+    card.add(QStringLiteral("NOTE"), {note});
+    const QString text = toVCardText(card);
+    ASSERT_TRUE(text.endsWith(QStringLiteral("END:VCARD\r\n")));
+    const auto lines = physicalLines(text);
+    for (const QByteArray& l : lines)
+        EXPECT_LE(l.size(), 75) << l.toStdString();
+    // BEGIN, VERSION, the note as 75 octets and a continuation of the remaining 54 after its space, END.
+    ASSERT_EQ(lines.size(), 5u);
+    EXPECT_EQ(lines[2].size(), 75);
+    EXPECT_EQ(lines[3], " " + ("NOTE:" + note.toUtf8()).mid(75));
+    // Unfolding (RFC 2425: remove every CRLF followed by one white space) gives the content line back.
+    EXPECT_EQ(QString(text).remove(QStringLiteral("\r\n ")),
+              QStringLiteral("BEGIN:VCARD\r\nVERSION:3.0\r\nNOTE:") + note +
+                  QStringLiteral("\r\nEND:VCARD\r\n"));
+    const auto parsed = parseVCard(text);
+    ASSERT_TRUE(parsed.ok()) << parsed.error().toString().toStdString();
+    EXPECT_EQ(parsed.value(), card);
+}
+
+TEST(VCard, NeverFoldsInsideAUtf8Sequence) {
+    // Two-, three- and four-octet characters, shifted so that each meets the 75-octet boundary.
+    for (const QString& wide :
+         {QStringLiteral("ø"), QStringLiteral("€"), QString::fromUtf8("\xF0\x9F\x98\x80")})
+        for (int shift = 0; shift < 4; ++shift) {
+            const QString value = QString(shift, QLatin1Char('a')) + wide.repeated(90);
+            VCard card;
+            card.add(QStringLiteral("FN"), {value});
+            const QString text = toVCardText(card);
+            int longest = 0;
+            for (const QByteArray& l : physicalLines(text)) {
+                EXPECT_LE(l.size(), 75);
+                EXPECT_TRUE(isWholeUtf8(l)) << "shift " << shift << ": " << l.toHex().toStdString();
+                longest = std::max(longest, int(l.size()));
+            }
+            EXPECT_GE(longest, 72); // the lines are filled, not cut short
+            const auto parsed = parseVCard(text);
+            ASSERT_TRUE(parsed.ok());
+            EXPECT_EQ(parsed.value().find(QStringLiteral("FN"))->value(), value);
+        }
+}
