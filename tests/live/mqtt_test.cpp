@@ -108,14 +108,23 @@ TEST(Mqtt, ReconnectsAfterTheBrokerDiesAndLosesNothingSentAfterItIsBack) {
     EXPECT_EQ(fleet.robot({QStringLiteral("acme"), QStringLiteral("r2")})->orderId, QStringLiteral("h40"));
 }
 
-TEST(Mqtt, ABrokerThatIsNotThereIsRetriedNotFatal) {
+TEST(Mqtt, ABrokerThatIsNotThereIsReportedAndRetriedWithBackOff) {
     MosquittoBroker broker; // not started yet
     FleetModel fleet;
     LiveLink link(fleet);
     ASSERT_FALSE(link.connectMqtt(settingsFor(broker, "waymark-test-3")));
     LinkStatus* status = link.statuses().front();
-    QTest::qWait(500);
-    EXPECT_NE(status->state(), LinkStatus::State::Connected);
+    // The refused connection is reported with the broker's address and the wait, which doubles from
+    // reconnectMinS (1 s) up to reconnectMaxS (2 s).
+    const QString address = QStringLiteral("127.0.0.1:%1").arg(broker.port());
+    ASSERT_TRUE(waitFor([&] { return status->state() == LinkStatus::State::Reconnecting; }))
+        << toString(status->state()).toStdString();
+    EXPECT_TRUE(status->detail().contains(address)) << status->detail().toStdString();
+    EXPECT_TRUE(status->detail().contains(QStringLiteral("retrying in 1 s")))
+        << status->detail().toStdString();
+    EXPECT_TRUE(waitFor([&] { return status->detail().contains(QStringLiteral("retrying in 2 s")); }, 5000))
+        << status->detail().toStdString();
+    EXPECT_EQ(status->state(), LinkStatus::State::Reconnecting);
     ASSERT_TRUE(broker.start());
     EXPECT_TRUE(waitFor([&] { return status->state() == LinkStatus::State::Connected; }, 20000));
 }

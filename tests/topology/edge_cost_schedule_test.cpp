@@ -59,8 +59,23 @@ TEST(EdgeCostSchedule, TravelTimeFollowsTheScheduleAcrossWindowBoundaries) {
     EXPECT_DOUBLE_EQ(p.travelTime(60, weekTime(1, 8, 59, 30)), 30.0 + 90.0);
     // Entered 60 s before the rush ends at 3: 20 nominal seconds at 3, then 2 until 11:00.
     EXPECT_DOUBLE_EQ(p.travelTime(60, weekTime(1, 9, 59)), 60.0 + 40.0 * 2);
-    // Over the end of the week into Monday.
-    EXPECT_NEAR(p.travelTime(120, weekTime(7, 23, 59)), 120.0, 1e-9);
+}
+
+TEST(EdgeCostSchedule, TravelTimeCarriesOverTheEndOfTheWeekIntoMonday) {
+    // Sunday's last hour costs 4 times, Monday's first 2 times: the week wraps between them.
+    const ScheduleProfile p(
+        EdgeCostSchedule{QStringLiteral("night"),
+                         QStringLiteral("Night"),
+                         {ScheduleWindow{0x40, 23 * 60, 24 * 60, 4.0}, ScheduleWindow{0x01, 0, 60, 2.0}}});
+    // Entered at Sun 23:59 for 120 nominal seconds: the 60 s to midnight at 4 cover 15 of them, the other
+    // 105 take 210 s at Monday's 2.
+    EXPECT_NEAR(p.travelTime(120, weekTime(7, 23, 59)), 60.0 + 105.0 * 2, 1e-9);
+    // Entered at Sun 23:58 for 60: 120 s at 4 cover 30, the other 30 take 60 s at 2.
+    EXPECT_NEAR(p.travelTime(60, weekTime(7, 23, 58)), 120.0 + 30.0 * 2, 1e-9);
+    // Long enough to leave Monday's window too: 15 at 4 (60 s), 1800 at 2 (3600 s), then 185 at 1.
+    EXPECT_NEAR(p.travelTime(2000, weekTime(7, 23, 59)), 60.0 + 3600.0 + 185.0, 1e-9);
+    // A week time past the end is the same instant of the next week.
+    EXPECT_NEAR(p.travelTime(120, weekTime(7, 23, 59) + kSecondsPerWeek), 270.0, 1e-9);
 }
 
 TEST(EdgeCostSchedule, LeavingLaterNeverArrivesEarlier) {
