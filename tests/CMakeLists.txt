@@ -53,12 +53,14 @@ waymark_test(waymark_model_tests
     LIBS waymark_model)
 
 waymark_test(waymark_io_tests
-    SOURCES io/pgm_image_test.cpp io/ros_map_test.cpp io/ros_map_yaml_test.cpp io/real_maps_test.cpp
+    SOURCES io/pgm_image_test.cpp io/ros_map_test.cpp io/nav2_semantics_test.cpp io/ros_map_yaml_test.cpp
+            io/real_maps_test.cpp
             io/project_file_test.cpp io/map_image_renderer_test.cpp
     LIBS waymark_io opencv_core opencv_imgcodecs)
 
 waymark_test(waymark_live_tests
     SOURCES live/vda5050_codec_test.cpp live/fleet_model_test.cpp live/link_server_test.cpp live/mqtt_test.cpp
+            live/json_schema_suite_test.cpp
     LIBS waymark_io Qt6::WebSockets)
 
 waymark_test(waymark_topology_tests
