@@ -15,6 +15,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 using namespace waymark;
 using namespace waymark::test;
 
@@ -131,9 +134,12 @@ TEST_F(LiveGuiTest, AThousandRobotsUpdateTheFleetDockInOneStepAndKeepTheSelectio
 }
 
 TEST_F(LiveGuiTest, RepaintsAreCoalescedWhateverTheMessageRate) {
-    QSignalSpy updates(window->liveSession(), &LiveSession::fleetUpdated);
     QElapsedTimer timer;
     timer.start();
+    std::vector<qint64> updates; // when each fleetUpdated came, in ms
+    const QObject receiver;      // disconnects when the test ends
+    QObject::connect(window->liveSession(), &LiveSession::fleetUpdated, &receiver,
+                     [&] { updates.push_back(timer.elapsed()); });
     for (int i = 0; i < 400; ++i)
         robot->send(QStringLiteral("uagv/v2/sim/r1/state"),
                     encodeState(robotOn("waiting", 1 + i * 0.01, 1, std::uint64_t(i + 1))));
@@ -142,9 +148,17 @@ TEST_F(LiveGuiTest, RepaintsAreCoalescedWhateverTheMessageRate) {
         return r && r->messages == 400;
     }));
     const double seconds = timer.elapsed() / 1000.0;
-    // At most one update per 33 ms, plus the once-a-second refresh.
-    EXPECT_LE(updates.count(), int(seconds / 0.033) + int(seconds) + 2)
-        << updates.count() << " in " << seconds << " s";
+    // The messages came at more than twice the cap, so updates per message would break the bound below.
+    ASSERT_LT(seconds, 400 / (2 * 30.0)) << "400 messages took " << seconds << " s";
+    // In any second: at most one update per 33 ms (a coarse timer may fire 5 % early: 31.35 ms), the
+    // once-a-second refresh, and one at the window's edge -- a fixed bound, whatever the test's duration.
+    const int bound = int(1000 / 31.35) + 1 + 1;
+    for (std::size_t i = 0; i < updates.size(); ++i) {
+        const auto end =
+            std::lower_bound(updates.begin() + std::ptrdiff_t(i), updates.end(), updates[i] + 1000);
+        EXPECT_LE(end - (updates.begin() + std::ptrdiff_t(i)), bound)
+            << "updates in the second from " << updates[i] << " ms";
+    }
 }
 
 TEST_F(LiveGuiTest, SendingARobotToAPoiSendsTheRouteAsAnOrder) {
