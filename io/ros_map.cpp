@@ -243,11 +243,11 @@ Status checkTrinaryThresholds(const QString& yamlPath, const MapMetadata& meta) 
 std::vector<std::int8_t> cellLookupTable(const MapMetadata& m, int maxval, int channels) {
     const int denominator = maxval * channels;
     std::vector<std::int8_t> lut(std::size_t(denominator) + 1);
+    // nav2's order of operations (the mean of GraphicsMagick's 16-bit quanta, which hold an 8-bit sample v
+    // as 257 v, then scaled to 0..1, then 1 - shade), so that a shade on a threshold compares as it does
+    // there, to the last bit.
+    const int quantum = 65535 % maxval == 0 ? 65535 / maxval : 1;
     for (int sum = 0; sum <= denominator; ++sum) {
-        // nav2's order of operations (mean, then scaled to 0..1, then 1 - shade), so that a shade on a
-        // threshold compares as it does there.
-        // GraphicsMagick (16-bit quanta) holds an 8-bit sample v as 257 v: the same rounding here.
-        const int quantum = 65535 % maxval == 0 ? 65535 / maxval : 1;
         const double shade =
             double(sum) * quantum / channels / (double(maxval) * quantum); // 0 black .. 1 white
         std::int8_t cell;
