@@ -114,6 +114,24 @@ TEST(Cli, MapInfoOnBadInputExitsOneWithTheReason) {
     EXPECT_TRUE(r.err.contains(QStringLiteral("occupied_thresh"))) << r.err.toStdString();
 }
 
+TEST(Cli, MapInfoRefusesSamplesAboveTheMaximumGreyValue) {
+    // The audit's file: 64 x 1, maxval 300, every sample 0xFFF0, scale mode (it used to print 64 free cells).
+    QTemporaryDir dir;
+    writeFile(dir.filePath(QStringLiteral("m.yaml")),
+              "image: m.pgm\nmode: scale\nresolution: 0.05\norigin: [0, 0, 0]\n"
+              "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+    QByteArray pgm("P5\n64 1\n300\n");
+    for (int i = 0; i < 64; ++i)
+        pgm += QByteArray("\xff\xf0", 2);
+    writeFile(dir.filePath(QStringLiteral("m.pgm")), pgm);
+    const CliRun r = runWaymark(
+        {QStringLiteral("map-info"), dir.filePath(QStringLiteral("m.yaml")), QStringLiteral("--json")});
+    EXPECT_EQ(r.exitCode, 1) << r.out.toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("m.pgm"))) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("pixel (0, 0)"))) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("above the maximum grey value 300"))) << r.err.toStdString();
+}
+
 TEST(Cli, ValidateTheDemo) {
     const CliRun r = runWaymark({QStringLiteral("validate"), demoProject()});
     EXPECT_EQ(r.exitCode, 0) << r.out.toStdString() << r.err.toStdString();

@@ -1,5 +1,6 @@
 // End-to-end: `waymark route`, `waymark topology` and `waymark align` on the demo hospital, run as CI runs
 // them, with no display.
+#include "support/nav2_map_io.h"
 #include "support/test_files.h"
 
 #include <QDir>
@@ -15,7 +16,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
+#include <queue>
 #include <set>
 
 using namespace waymark;
@@ -74,6 +77,102 @@ QStringList routeArgs(const QString& project, const char* from, const char* to,
                        QStringLiteral("--from"), QString::fromUtf8(from),
                        QStringLiteral("--to"),   QString::fromUtf8(to)} +
            more;
+}
+
+/// A demo map read without Waymark's code: Qt's image reader, nav2's rule (support/nav2_map_io.h), and
+/// the documented traversal rule -- occupied and unknown cells blocked, free cells within the robot
+/// radius of an occupied cell (centre to centre) inflated.
+struct IndependentGrid {
+    int width = 0, height = 0;
+    double resolution = 0, originX = 0, originY = 0;
+    std::vector<char> traversable; ///< row 0 at the bottom
+
+    bool open(int col, int row) const {
+        return col >= 0 && row >= 0 && col < width && row < height &&
+               traversable[std::size_t(row) * std::size_t(width) + std::size_t(col)];
+    }
+    std::pair<int, int> cellOf(double x, double y) const {
+        return {int(std::floor((x - originX) / resolution)), int(std::floor((y - originY) / resolution))};
+    }
+    double distanceToCentre(double x, double y) const {
+        const auto [c, r] = cellOf(x, y);
+        return std::hypot(x - (originX + (c + 0.5) * resolution), y - (originY + (r + 0.5) * resolution));
+    }
+    /// Dijkstra over traversable cells, 8-connected, diagonals only between two traversable cells; in cells.
+    std::vector<double> distancesFrom(int col, int row) const {
+        std::vector<double> d(traversable.size(), INFINITY);
+        using Entry = std::pair<double, int>;
+        std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+        d[std::size_t(row * width + col)] = 0;
+        queue.push({0.0, row * width + col});
+        while (!queue.empty()) {
+            const auto [g, i] = queue.top();
+            queue.pop();
+            if (g > d[std::size_t(i)])
+                continue;
+            const int c = i % width, r = i / width;
+            for (int dr = -1; dr <= 1; ++dr)
+                for (int dc = -1; dc <= 1; ++dc) {
+                    if ((dr == 0 && dc == 0) || !open(c + dc, r + dr))
+                        continue;
+                    if (dr != 0 && dc != 0 && (!open(c + dc, r) || !open(c, r + dr)))
+                        continue;
+                    const double next = g + (dr != 0 && dc != 0 ? std::sqrt(2.0) : 1.0);
+                    const std::size_t j = std::size_t((r + dr) * width + c + dc);
+                    if (next < d[j]) {
+                        d[j] = next;
+                        queue.push({next, int(j)});
+                    }
+                }
+        }
+        return d;
+    }
+};
+
+IndependentGrid readDemoMap(const QString& yamlPath, double robotRadiusM) {
+    std::map<QString, QString> fields;
+    for (const QByteArray& line : test::readFile(yamlPath).split('\n'))
+        if (const int colon = line.indexOf(':'); colon > 0)
+            fields[QString::fromUtf8(line.left(colon)).trimmed()] =
+                QString::fromUtf8(line.mid(colon + 1)).trimmed();
+    IndependentGrid g;
+    g.resolution = fields[QStringLiteral("resolution")].toDouble();
+    const QStringList origin = fields[QStringLiteral("origin")]
+                                   .remove(QLatin1Char('['))
+                                   .remove(QLatin1Char(']'))
+                                   .split(QLatin1Char(','));
+    g.originX = origin.value(0).toDouble();
+    g.originY = origin.value(1).toDouble();
+    test::nav2::LoadParameters p;
+    p.occupied_thresh = fields[QStringLiteral("occupied_thresh")].toDouble();
+    p.free_thresh = fields[QStringLiteral("free_thresh")].toDouble();
+    p.negate = fields[QStringLiteral("negate")] == QLatin1String("1");
+    const QImage image = QImage(QFileInfo(yamlPath).dir().filePath(fields[QStringLiteral("image")]))
+                             .convertToFormat(QImage::Format_Grayscale8);
+    g.width = image.width();
+    g.height = image.height();
+    std::vector<int> cells(std::size_t(g.width) * std::size_t(g.height));
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < g.width; ++x)
+            cells[std::size_t(g.height - 1 - y) * std::size_t(g.width) + std::size_t(x)] =
+                test::nav2::loadGrey(image.constScanLine(y)[x], p);
+    g.traversable.assign(cells.size(), 0);
+    for (std::size_t i = 0; i < cells.size(); ++i)
+        g.traversable[i] = cells[i] == 0;
+    const double r = robotRadiusM / g.resolution;
+    const int reach = int(std::floor(r + 1e-9));
+    for (int row = 0; row < g.height; ++row)
+        for (int col = 0; col < g.width; ++col) {
+            if (cells[std::size_t(row) * std::size_t(g.width) + std::size_t(col)] != 100)
+                continue;
+            for (int dr = -reach; dr <= reach; ++dr)
+                for (int dc = -reach; dc <= reach; ++dc)
+                    if (dr * dr + dc * dc <= r * r + 1e-9 && col + dc >= 0 && row + dr >= 0 &&
+                        col + dc < g.width && row + dr < g.height)
+                        g.traversable[std::size_t(row + dr) * std::size_t(g.width) + std::size_t(col + dc)] =
+                            0;
+        }
+    return g;
 }
 
 } // namespace
@@ -197,14 +296,114 @@ TEST(RouteCommand, DrawsEachLegOnItsMap) {
     }
 }
 
+namespace {
+
+/// The values of the graph against the project file itself and an independent computation: node
+/// positions are the poses in the project, links cost 0, a connector its travel time, and a local edge
+/// (the distance from each node to the centre of its cell + the shortest grid path between the cells,
+/// by Dijkstra on the independently read map) / speed.
+void expectRealValues(const QJsonObject& graph, double robotRadiusM, double speed) {
+    const QJsonObject project = QJsonDocument::fromJson(test::readFile(demo())).object();
+    std::map<std::pair<QString, QString>, std::pair<double, double>> poses; // (id, map) -> position
+    for (const QJsonValue& poi : project[QStringLiteral("pois")].toArray())
+        poses[{poi[QStringLiteral("id")].toString(), poi[QStringLiteral("map")].toString()}] = {
+            poi[QStringLiteral("pose")][0].toDouble(), poi[QStringLiteral("pose")][1].toDouble()};
+    for (const QJsonValue& sn : project[QStringLiteral("switching_nodes")].toArray())
+        for (const QJsonValue& placement : sn[QStringLiteral("placements")].toArray())
+            poses[{sn[QStringLiteral("id")].toString(), placement[QStringLiteral("map")].toString()}] = {
+                placement[QStringLiteral("pose")][0].toDouble(),
+                placement[QStringLiteral("pose")][1].toDouble()};
+    std::map<QString, double> travelTimes;
+    for (const QJsonValue& c : project[QStringLiteral("connectors")].toArray())
+        travelTimes[c[QStringLiteral("id")].toString()] = c[QStringLiteral("travel_time_s")].toDouble();
+    std::map<QString, QString> mapFiles;
+    for (const QJsonValue& m : project[QStringLiteral("maps")].toArray())
+        mapFiles[m[QStringLiteral("id")].toString()] = m[QStringLiteral("file")].toString();
+
+    struct Node {
+        QString frame;
+        double x, y;
+    };
+    std::map<qint64, Node> nodes;
+    const QJsonArray features = graph[QStringLiteral("features")].toArray();
+    for (const QJsonValue& f : features) {
+        const QJsonObject properties = f[QStringLiteral("properties")].toObject();
+        if (f[QStringLiteral("geometry")][QStringLiteral("type")] != QStringLiteral("Point"))
+            continue;
+        const QString frame = properties[QStringLiteral("frame")].toString();
+        const QString id = properties[QStringLiteral("metadata")][QStringLiteral("waymark_id")].toString();
+        const auto pose = poses.find({id, frame});
+        ASSERT_NE(pose, poses.end()) << id.toStdString() << " on " << frame.toStdString()
+                                     << " is not in the project";
+        const QJsonArray xy = f[QStringLiteral("geometry")][QStringLiteral("coordinates")].toArray();
+        EXPECT_NEAR(xy[0].toDouble(), pose->second.first, 1e-3) << id.toStdString();
+        EXPECT_NEAR(xy[1].toDouble(), pose->second.second, 1e-3) << id.toStdString();
+        nodes[properties[QStringLiteral("id")].toInteger()] = {frame, pose->second.first,
+                                                               pose->second.second};
+    }
+
+    std::map<QString, IndependentGrid> grids;
+    std::map<std::pair<QString, std::pair<int, int>>, std::vector<double>>
+        distances; // per map and start cell
+    int local = 0, exact = 0, links = 0, connectors = 0;
+    for (const QJsonValue& f : features) {
+        const QJsonObject properties = f[QStringLiteral("properties")].toObject();
+        if (f[QStringLiteral("geometry")][QStringLiteral("type")] != QStringLiteral("LineString"))
+            continue;
+        const Node& a = nodes.at(properties[QStringLiteral("startid")].toInteger());
+        const Node& b = nodes.at(properties[QStringLiteral("endid")].toInteger());
+        const QJsonObject metadata = properties[QStringLiteral("metadata")].toObject();
+        const QString kind = metadata[QStringLiteral("kind")].toString();
+        const double cost = properties[QStringLiteral("cost")].toDouble();
+        if (metadata.contains(QStringLiteral("connector"))) {
+            ++connectors;
+            EXPECT_DOUBLE_EQ(cost, travelTimes.at(metadata[QStringLiteral("connector")].toString()));
+        } else if (a.frame != b.frame) {
+            ++links;
+            EXPECT_EQ(cost, 0.0) << "a tag shared by two maps";
+        } else {
+            ++local;
+            const QString map = a.frame;
+            if (!grids.count(map))
+                grids[map] = readDemoMap(QFileInfo(demo()).dir().filePath(mapFiles.at(map)), robotRadiusM);
+            const IndependentGrid& g = grids.at(map);
+            const double straight = std::hypot(a.x - b.x, a.y - b.y);
+            EXPECT_GE(cost * speed, straight - 1e-9) << "no path is shorter than the straight line";
+            const auto ca = g.cellOf(a.x, a.y), cb = g.cellOf(b.x, b.y);
+            if (!g.open(ca.first, ca.second) || !g.open(cb.first, cb.second))
+                continue; // a node the planner snaps to a nearby cell
+            auto& d = distances[{map, ca}];
+            if (d.empty())
+                d = g.distancesFrom(ca.first, ca.second);
+            const double cells = d[std::size_t(cb.second * g.width + cb.first)];
+            ASSERT_TRUE(std::isfinite(cells)) << "no independent path on " << map.toStdString();
+            const double length =
+                g.distanceToCentre(a.x, a.y) + g.distanceToCentre(b.x, b.y) + cells * g.resolution;
+            EXPECT_NEAR(cost, length / speed, 1e-5 * length + 1e-6)
+                << map.toStdString() << ' ' << kind.toStdString();
+            EXPECT_NEAR(metadata[QStringLiteral("length_m")].toDouble(), length, 1.5e-3);
+            ++exact;
+        }
+    }
+    EXPECT_EQ(connectors, 2 * 2);
+    EXPECT_EQ(links, 2 * 7);
+    EXPECT_EQ(local, 2 * 49);
+    EXPECT_GE(exact, local * 3 / 4) << "most local costs are checked exactly";
+}
+
+} // namespace
+
 TEST(TopologyCommand, GeoJsonIsANav2RouteGraph) {
     QTemporaryDir dir;
     const QString file = dir.filePath(QStringLiteral("graph.geojson"));
-    const CliResult r = runCli({QStringLiteral("topology"), demo(), QStringLiteral("--format"),
-                                QStringLiteral("geojson"), QStringLiteral("--out"), file});
+    const CliResult r =
+        runCli({QStringLiteral("topology"), demo(), QStringLiteral("--format"), QStringLiteral("geojson"),
+                QStringLiteral("--out"), file, QStringLiteral("--robot-radius"), QStringLiteral("0.3"),
+                QStringLiteral("--speed"), QStringLiteral("0.8")});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     EXPECT_TRUE(r.err.isEmpty()) << r.err.toStdString(); // no topology problems on the demo
     const QJsonObject graph = QJsonDocument::fromJson(test::readFile(file)).object();
+    expectRealValues(graph, 0.3, 0.8);
     EXPECT_EQ(graph[QStringLiteral("type")].toString(), QStringLiteral("FeatureCollection"));
     std::set<qint64> ids;
     std::map<qint64, QString> frames;

@@ -12,8 +12,8 @@ using namespace waymark;
 
 namespace {
 
-std::vector<Doorplate> demoPlates(const DoorplateTemplate& t = defaultDoorplateTemplate()) {
-    const Project project = test::demoProject();
+std::vector<Doorplate> demoPlates(const DoorplateTemplate& t = defaultDoorplateTemplate(),
+                                  const Project& project = test::demoProject()) {
     QStringList ids;
     for (const Poi& poi : project.pois)
         ids << poi.id;
@@ -23,10 +23,6 @@ std::vector<Doorplate> demoPlates(const DoorplateTemplate& t = defaultDoorplateT
 } // namespace
 
 TEST(DoorplateVerifier, DemoPlatesReadBackWithBothReaders) {
-    // Their vCards have lines over 75 octets, folded (RFC 2425 §5.8.1): the codes carry the folded text.
-    const std::vector<Doorplate> all = demoPlates();
-    EXPECT_TRUE(
-        std::any_of(all.begin(), all.end(), [](const Doorplate& p) { return p.payload.contains("\r\n "); }));
     for (CodeReader reader : {CodeReader::Zxing, CodeReader::Libdmtx}) {
         std::vector<Doorplate> plates = demoPlates();
         VerifyOptions options;
@@ -44,6 +40,35 @@ TEST(DoorplateVerifier, DemoPlatesReadBackWithBothReaders) {
                 << p.verification.message.toStdString();
             EXPECT_GT(p.verification.range.farthestM, p.verification.range.nearestM);
         }
+    }
+}
+
+TEST(DoorplateVerifier, FoldedCardsReadBackWithBothReaders) {
+    // Long names, notes and addresses: vCard lines over 75 octets are folded (RFC 2425 §5.8.1), and the
+    // codes carry the folded text byte for byte.
+    Project project = test::demoProject();
+    for (Poi& poi : project.pois) {
+        poi.name += QStringLiteral(" — afsnit for røntgen og ultralyd, indgang øst");
+        poi.description = QStringLiteral("Henvendelse i skranken; ring på klokken og vent, så kommer en "
+                                         "sygeplejerske og henter dig. Tak! 😷");
+    }
+    for (CodeReader reader : {CodeReader::Zxing, CodeReader::Libdmtx}) {
+        std::vector<Doorplate> plates = demoPlates(defaultDoorplateTemplate(), project);
+        VerifyOptions options;
+        options.reader = reader;
+        verifyPlates(plates, options);
+        int folded = 0;
+        for (const Doorplate& p : plates) {
+            folded += p.payload.contains("\r\n ");
+            if (!p.printable())
+                continue; // a payload too large for the template is refused before it is verified
+            EXPECT_EQ(p.verification.status, PlateVerification::Status::Passed)
+                << toString(reader).toStdString() << ": " << p.label.toStdString() << ": "
+                << p.verification.message.toStdString();
+        }
+        EXPECT_EQ(folded, int(plates.size()));
+        EXPECT_GT(
+            std::count_if(plates.begin(), plates.end(), [](const Doorplate& p) { return p.printable(); }), 5);
     }
 }
 

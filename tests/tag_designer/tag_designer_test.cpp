@@ -2,6 +2,7 @@
 #include "doorplates/doorplate_test_support.h"
 
 #include "io/code_reader.h"
+#include "io/doorplate_renderer.h"
 #include "io/doorplate_verifier.h"
 #include "io/project_file.h"
 #include "model/document.h"
@@ -15,6 +16,8 @@
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QPrinter>
+#include <QProcess>
+#include <QRegularExpression>
 #include <QScrollArea>
 #include <QSignalSpy>
 #include <QTableWidget>
@@ -69,8 +72,26 @@ TEST(TagDesigner, OpensOnTheDemoWithEveryPlateVerified) {
     ASSERT_EQ(table->rowCount(), 14);
     // Floor by floor, map by map, as the picker lists them.
     EXPECT_EQ(table->item(0, 0)->text(), QStringLiteral("Main Entrance"));
-    EXPECT_EQ(table->item(0, 1)->text(), QStringLiteral("Data Matrix 64×64"));
-    EXPECT_EQ(table->item(0, 2)->text(), QStringLiteral("0.63 mm"));
+    // The symbol's size as an independent decoder (libdmtx's dmtxread) finds it in the rendered code, and
+    // the module size that gives at the template's code width.
+    const Doorplate& first = designer.batch().plates.front();
+    QTemporaryDir dir;
+    const QString png = dir.filePath(QStringLiteral("code.png"));
+    ASSERT_TRUE(renderPlateRegion(first, verificationRegion(first), 300).save(png));
+    QProcess dmtxread; // -v describes the symbol on stderr
+    dmtxread.setProcessChannelMode(QProcess::MergedChannels);
+    dmtxread.start(QStringLiteral("dmtxread"), {QStringLiteral("-v"), QStringLiteral("-N1"), png});
+    ASSERT_TRUE(dmtxread.waitForFinished(60000));
+    ASSERT_EQ(dmtxread.exitCode(), 0);
+    const QByteArray verbose = dmtxread.readAll();
+    const QRegularExpressionMatch size =
+        QRegularExpression(QStringLiteral("Matrix Size: (\\d+) x (\\d+)")).match(QString::fromUtf8(verbose));
+    ASSERT_TRUE(size.hasMatch()) << verbose.toStdString();
+    const int rows = size.captured(1).toInt(), columns = size.captured(2).toInt();
+    EXPECT_EQ(table->item(0, 1)->text(), QStringLiteral("Data Matrix %1×%2").arg(rows).arg(columns));
+    ASSERT_TRUE(doc->project().doorplateTemplates.empty()); // the built-in plate: a 40 mm code
+    const double moduleMm = 40.0 / columns;
+    EXPECT_EQ(table->item(0, 2)->text(), QStringLiteral("%1 mm").arg(moduleMm, 0, 'f', 2));
     for (int row = 0; row < 14; ++row)
         EXPECT_EQ(table->item(row, 4)->text(), QStringLiteral("✓ verified")) << row;
     EXPECT_FALSE(doc->isModified()); // looking changes nothing
