@@ -246,6 +246,24 @@ std::optional<FusedCode> fuseCodeSightings(const std::vector<CodeSighting>& sigh
         fused.singleViews.emplace_back(best->position, best->yaw);
     }
 
+    for (const CodeSighting& s : sightings) {
+        FusedCode::SightingEstimate e;
+        double bestGap = std::numeric_limits<double>::infinity();
+        for (const SquarePoseCandidate& c : s.candidates) {
+            const Eigen::Isometry3d codeInMap = s.mapFromCamera * c.cameraFromCode;
+            const double yaw = mountedYaw(mounting, codeInMap.linear());
+            const double gap = std::abs(normalizeAngle(yaw - fused.yaw)) + mountingError(mounting, codeInMap.linear());
+            if (gap < bestGap) {
+                bestGap = gap;
+                e.position = codeInMap.translation();
+                e.yaw = yaw;
+                e.distanceM = c.cameraFromCode.translation().norm();
+                e.viewAngleRad = viewingAngle(c.cameraFromCode);
+            }
+        }
+        fused.estimates.push_back(e);
+    }
+
     // Uncertainty: the larger of what the corners' scatter gives through the fit's covariance and what
     // the single views' scatter gives (which also holds the robot poses' errors: timing, SLAM drift).
     const double dof = std::max<double>(1.0, double(r.size()) - 4.0);

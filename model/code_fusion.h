@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -32,6 +33,15 @@ struct FusedCode {
     std::vector<SightingVerdict> verdicts; ///< one per sighting given
     /// Each used sighting's own single-view estimate (position, yaw), for display and error analysis.
     std::vector<std::pair<Eigen::Vector3d, double>> singleViews;
+    /// Every sighting's own estimate: the IPPE solution nearest the fused yaw, its distance and viewing
+    /// angle (NaN position when it had no solution).
+    struct SightingEstimate {
+        Eigen::Vector3d position = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+        double yaw = 0.0;
+        double distanceM = 0.0;
+        double viewAngleRad = 0.0;
+    };
+    std::vector<SightingEstimate> estimates; ///< one per sighting given
 
     Eigen::Isometry3d pose() const;
 };

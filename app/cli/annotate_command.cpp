@@ -9,15 +9,53 @@
 #include "model/document.h"
 
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <cmath>
 #include <numbers>
 
 namespace waymark::cli {
 
 namespace {
+
+QString toString(SightingVerdict v) {
+    switch (v) {
+    case SightingVerdict::Used:
+        return QStringLiteral("used");
+    case SightingVerdict::TooSmall:
+        return QStringLiteral("too small");
+    case SightingVerdict::TooOblique:
+        return QStringLiteral("too oblique");
+    case SightingVerdict::WrongMounting:
+        return QStringLiteral("fits neither wall nor ceiling");
+    case SightingVerdict::Outlier:
+        return QStringLiteral("outlier");
+    }
+    return {};
+}
+
+/// Every sighting of a code with what became of it: the explanation behind a code's pose.
+QJsonArray sightingsToJson(const FusedCode& f, const ScannedCode& code, const ExplorationRun& run) {
+    QJsonArray list;
+    for (std::size_t i = 0; i < code.sightings.size() && i < f.estimates.size(); ++i) {
+        const CodeSighting& s = code.sightings[i];
+        const FusedCode::SightingEstimate& e = f.estimates[i];
+        QJsonObject o{{QStringLiteral("image"), QFileInfo(run.frames[std::size_t(s.frame)].path).fileName()},
+                      {QStringLiteral("time"), s.time},
+                      {QStringLiteral("verdict"), toString(f.verdicts[i])},
+                      {QStringLiteral("side_px"), s.sidePx},
+                      {QStringLiteral("timing_px"), s.timingPx},
+                      {QStringLiteral("distance_m"), e.distanceM},
+                      {QStringLiteral("view_angle_rad"), e.viewAngleRad}};
+        if (std::isfinite(e.position.x()))
+            o.insert(QStringLiteral("single_view"), QJsonArray{e.position.x(), e.position.y(), e.position.z(), e.yaw});
+        list.append(o);
+    }
+    return list;
+}
 
 QJsonObject codeToJson(const PlannedAnnotation& plan, const ScannedCode& code) {
     const FusedCode& f = plan.finding.fused;
@@ -99,7 +137,10 @@ int runAnnotate(const QStringList& args) {
                                       QStringLiteral("m"), QStringLiteral("0.6"));
     const QCommandLineOption save(QStringLiteral("save"), QStringLiteral("Write the changes into the project file."));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the result as JSON."));
-    parser.addOptions({map, runDir, codeWidth, markerWidth, dictionary, standoff, save, json});
+    const QCommandLineOption details(QStringLiteral("details"),
+                                     QStringLiteral("With --json: every sighting of every code, with its single-view "
+                                                    "estimate and what became of it."));
+    parser.addOptions({map, runDir, codeWidth, markerWidth, dictionary, standoff, save, json, details});
     parser.addPositionalArgument(QStringLiteral("project"), QStringLiteral("A Waymark project file (.waymark)."));
     if (auto code = parseArguments(
             parser, "annotate",
@@ -187,8 +228,13 @@ int runAnnotate(const QStringList& args) {
 
     if (parser.isSet(json)) {
         QJsonArray codes;
-        for (std::size_t i = 0; i < plans.size(); ++i)
-            codes.append(codeToJson(plans[i], scan.codes[std::size_t(findings.scanIndex[i])]));
+        for (std::size_t i = 0; i < plans.size(); ++i) {
+            const ScannedCode& code = scan.codes[std::size_t(findings.scanIndex[i])];
+            QJsonObject o = codeToJson(plans[i], code);
+            if (parser.isSet(details))
+                o.insert(QStringLiteral("sighting_details"), sightingsToJson(plans[i].finding.fused, code, run.value()));
+            codes.append(o);
+        }
         QJsonArray unplaced;
         for (const UnplacedCode& u : findings.unplaced)
             unplaced.append(QJsonObject{{QStringLiteral("code"), u.label}, {QStringLiteral("reason"), u.reason}});
