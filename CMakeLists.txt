@@ -27,7 +27,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(Mosquitto REQUIRED IMPORTED_TARGET libmosquitto)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # Only the modules we use: plain ${OpenCV_LIBS} pulls OpenCV's GUI module, which loads Qt 5 into the process.
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs aruco)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
 # Doorplate codes: libdmtx and libqrencode encode, zxing-cpp decodes.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(libdmtx REQUIRED IMPORTED_TARGET libdmtx)

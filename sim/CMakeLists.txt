@@ -24,3 +24,25 @@ waymark_defaults(waymark_fleet_sim)
 add_executable(waymark-sim fleet_sim_main.cpp)
 target_link_libraries(waymark-sim PRIVATE waymark_fleet_sim)
 waymark_defaults(waymark-sim)
+
+# Simulated exploration runs (issue 11): a robot guided through one map of a project, rendering camera
+# frames of its doorplates and ceiling markers (exact geometry, sensor effects), its path, calibration,
+# mounting and the ground truth; and photo-like pictures of Data Matrix codes for decoder tests.
+add_library(waymark_explore_sim STATIC
+    explore/exploration_run.cpp
+    explore/photo_sim.cpp
+    explore/run_writer.cpp
+    explore/sim_camera.cpp
+    explore/sim_renderer.cpp
+    explore/sim_route.cpp
+    explore/sim_scene.cpp
+    explore/sim_sensor.cpp
+    explore/wall_caster.cpp
+)
+target_link_libraries(waymark_explore_sim PUBLIC waymark_io waymark_model Qt6::Gui opencv_core opencv_imgproc
+                      PRIVATE opencv_imgcodecs)
+waymark_defaults(waymark_explore_sim)
+
+add_executable(waymark-explore-sim exploration_sim_main.cpp)
+target_link_libraries(waymark-explore-sim PRIVATE waymark_explore_sim)
+waymark_defaults(waymark-explore-sim)

@@ -148,3 +148,16 @@ foreach(target waymark waymark_floor_stack_tests)
     add_test(NAME only_qt6_in_${target}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_single_qt.sh $<TARGET_FILE:${target}>)
 endforeach()
+
+# The exploration-run simulator (issue 11): in process (its camera against OpenCV, its edges against exact
+# areas, its codes against zxing-cpp, the ICU run), and waymark-explore-sim end to end, its files read back
+# with yaml-cpp, cv::FileStorage and plain parsing.
+waymark_test(waymark_explore_sim_tests
+    SOURCES sim/exploration_sim_test.cpp
+    LIBS waymark_explore_sim opencv_calib3d opencv_imgcodecs ZXing::ZXing)
+target_compile_definitions(waymark_explore_sim_tests PRIVATE ZX_USE_UTF8)
+waymark_test(waymark_explore_sim_cli_tests
+    SOURCES sim/exploration_sim_cli_test.cpp
+    LIBS opencv_core opencv_calib3d opencv_imgcodecs yaml-cpp Eigen3::Eigen)
+add_dependencies(waymark_explore_sim_cli_tests waymark-explore-sim)
+target_compile_definitions(waymark_explore_sim_cli_tests PRIVATE WAYMARK_EXPLORE_SIM="$<TARGET_FILE:waymark-explore-sim>")
