@@ -43,3 +43,9 @@ if(TARGET waymark_test_support)
     target_link_libraries(waymark_live_link_bench PRIVATE waymark_fleet_sim waymark_test_support benchmark::benchmark)
     waymark_defaults(waymark_live_link_bench)
 endif()
+
+# Issue 11: the exploration-run simulator per frame (rendering, sensor effects, JPEG apart).
+add_executable(waymark_explore_sim_bench explore_sim_bench.cpp)
+target_link_libraries(waymark_explore_sim_bench PRIVATE waymark_explore_sim benchmark::benchmark opencv_imgcodecs)
+target_compile_definitions(waymark_explore_sim_bench PRIVATE WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+waymark_defaults(waymark_explore_sim_bench)

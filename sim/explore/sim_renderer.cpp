@@ -58,11 +58,11 @@ float ceilingTexture(double x, double y, double f) {
 
 float wallTexture(double s, double z, double f) {
     if (z < 0.12)
-        return 0.28f; // skirting
+        return 0.2f; // skirting
     if (z > 0.88 && z < 0.94)
-        return 0.45f; // a hand rail
+        return 0.34f; // a hand rail
     const double panel = 1.2;
-    const float base = 0.62f + 0.05f * (hash01(std::int64_t(std::floor(s / panel)), 17) - 0.5f);
+    const float base = 0.5f + 0.05f * (hash01(std::int64_t(std::floor(s / panel)), 17) - 0.5f);
     const float c = stripeCoverage(s, panel, 0.004, f);
     return base * (1 - c) + 0.45f * c;
 }
@@ -335,10 +335,15 @@ void FrameRenderer::renderCode(const SimCode& code, const Eigen::Isometry3d& cam
             const bool insidePlate = plate.onPlate(amin, bmin) && plate.onPlate(amax, bmax);
             float value = 0.0f;
             bool done = false;
+            // 16 × 16 samples where a pixel holds an edge or corner of modules bigger than itself (the
+            // edges a detector measures); 8 × 8 where modules are smaller than a pixel (no edge to place).
+            int samples = kSupersample;
             if (amin >= -qw && amax < qw && bmin >= -qh && bmax < qh) {
                 // Inside the code and its quiet zone: one colour when every cell the footprint can touch is.
                 const int c0 = plate.col(amin), c1 = plate.col(amax), r0 = plate.row(bmax),
                           r1 = plate.row(bmin);
+                if (c1 - c0 > 1 || r1 - r0 > 1)
+                    samples = kSupersample / 2;
                 if ((c1 - c0 + 1) * (r1 - r0 + 1) <= 16) {
                     const float first = plate.cell(c0, r0);
                     bool uniform = true;
@@ -359,16 +364,16 @@ void FrameRenderer::renderCode(const SimCode& code, const Eigen::Isometry3d& cam
                 // Area sampling over the pixel's footprint (bilinear in the corners' plane coordinates:
                 // over one pixel the projective map is linear to far below a hundredth of a pixel).
                 double sum = 0.0;
-                for (int sy = 0; sy < kSupersample; ++sy) {
-                    const double fy = (sy + 0.5) / kSupersample;
+                for (int sy = 0; sy < samples; ++sy) {
+                    const double fy = (sy + 0.5) / samples;
                     const double al = a[0] + fy * (a[2] - a[0]), ar = a[1] + fy * (a[3] - a[1]);
                     const double bl = b[0] + fy * (b[2] - b[0]), br = b[1] + fy * (b[3] - b[1]);
-                    for (int sx = 0; sx < kSupersample; ++sx) {
-                        const double fx = (sx + 0.5) / kSupersample;
+                    for (int sx = 0; sx < samples; ++sx) {
+                        const double fx = (sx + 0.5) / samples;
                         sum += plate.at(al + fx * (ar - al), bl + fx * (br - bl), background, level);
                     }
                 }
-                value = float(sum / (kSupersample * kSupersample));
+                value = float(sum / (samples * samples));
             }
             out[u] = value;
             if (insidePlate)

@@ -12,8 +12,9 @@ namespace waymark::explore {
 /// Renders what the camera sees, as scene radiance (albedo under uniform light, linear, CV_32F; ceiling
 /// lights above 1). Geometrically exact: each pixel's ray comes from the distorted camera model
 /// (undistorted once per camera with SimCamera::undistort), and a code's pixels are area-sampled: a pixel
-/// whose footprint on the code plane lies inside one colour is that colour, any other is supersampled
-/// 16 × 16, so an edge falls where it truly is to a few hundredths of a pixel.
+/// whose footprint on the code plane lies inside one colour is that colour, a pixel on an edge or corner
+/// of modules larger than itself is supersampled 16 × 16 (8 × 8 where modules are smaller than a pixel),
+/// so an edge falls where it truly is to a few hundredths of a pixel.
 class FrameRenderer {
 public:
     FrameRenderer(const SimCamera& camera, const CameraRig& rig);

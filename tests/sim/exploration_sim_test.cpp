@@ -6,6 +6,7 @@
 #include "sim/explore/exploration_run.h"
 #include "sim/explore/photo_sim.h"
 
+#include "io/aruco_marker.h"
 #include "io/project_file.h"
 
 #include <ZXing/ReadBarcode.h>
@@ -300,6 +301,40 @@ TEST(ExplorationSimRun, EveryIcuDoorplateIsSeenFromSeveralAngles) {
                                         [](const FramePlan& f) { return !f.sightings.empty(); });
     EXPECT_LT(withCode, std::ptrdiff_t(r.frames.size()));
     EXPECT_GT(withCode, 10);
+}
+
+// OpenCV's ArUco detector finds the ceiling marker in the frame that sees it largest (with its white
+// margin in the picture too).
+TEST(ExplorationSimRun, OpenCvFindsTheCeilingMarker) {
+    ExploreOptions options;
+    const auto run = planRun(demo().project, demo().path, QStringLiteral("icu"), options);
+    ASSERT_TRUE(run.ok());
+    const PlannedRun& r = run.value();
+    std::size_t best = r.frames.size();
+    double bestSize = 0.0;
+    int tag = -1;
+    for (std::size_t i = 0; i < r.frames.size(); ++i)
+        for (const Sighting& s : r.frames[i].sightings) {
+            const SimCode& code = r.scene.codes[std::size_t(s.code)];
+            const double size = (s.corners[2] - s.corners[0]).norm();
+            const bool clear = std::all_of(s.corners.begin(), s.corners.end(), [&](const Eigen::Vector2d& c) {
+                return c.x() > 15 && c.y() > 15 && c.x() < r.camera.width - 16 &&
+                       c.y() < r.camera.height - 16;
+            });
+            if (code.kind == CodeKind::Marker && clear && size > bestSize) {
+                bestSize = size;
+                best = i;
+                tag = code.tagId;
+            }
+        }
+    ASSERT_LT(best, r.frames.size());
+    FrameRenderer renderer(r.camera, r.rig);
+    const cv::Mat frame = renderFrame(r, renderer, best, options);
+    keep(frame, QStringLiteral("explore-sim-marker.png"));
+    const QImage image(frame.data, frame.cols, frame.rows, int(frame.step), QImage::Format_Grayscale8);
+    const std::vector<int> found = detectArucoMarkers(image, QStringLiteral("4x4_50"));
+    EXPECT_NE(std::find(found.begin(), found.end(), tag), found.end())
+        << "marker " << tag << ", " << bestSize << " px";
 }
 
 TEST(ExplorationSimRun, DoorplatesHangOnTheWallTheirPoiFaces) {
