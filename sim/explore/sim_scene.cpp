@@ -18,7 +18,8 @@ namespace waymark::explore {
 
 namespace {
 
-constexpr double kWallSearchM = 3.0;
+constexpr double kWallSearchM = 3.0;        // along the POI's heading
+constexpr double kNearestWallSearchM = 6.0; // in any direction, when that finds none
 constexpr double kFaceOffsetM = 0.01;
 constexpr double kStandoffM = 0.6;
 
@@ -64,14 +65,16 @@ WallFit fitWall(const WallCaster& walls, const WallCaster::Hit& hit, const Point
     WallFit fit{hit.point, hit.normal};
     const std::vector<BoundaryEdge> edges = boundaryEdgesNear(walls, hit.point, 0.5);
     const double cell = walls.grid().resolution();
-    for (int iteration = 0; iteration < 3; ++iteration) {
+    // The band around the line shrinks, so that a wall at an angle to the grid (a staircase of cells) is
+    // fitted as a whole first, then to the steps in front.
+    for (const double band : {2.5, 1.5, 0.8}) {
         Eigen::Vector2d mean(0, 0);
         std::vector<Eigen::Vector2d> used;
         for (const BoundaryEdge& e : edges) {
             const double along = e.normal.x * fit.normal.x + e.normal.y * fit.normal.y;
             const double off =
                 (e.mid.x - fit.point.x) * fit.normal.x + (e.mid.y - fit.point.y) * fit.normal.y;
-            if (along > 0.2 && std::abs(off) < 0.8 * cell) {
+            if (along > 0.2 && std::abs(off) < band * cell) {
                 used.emplace_back(e.mid.x, e.mid.y);
                 mean += used.back();
             }
@@ -98,18 +101,47 @@ WallFit fitWall(const WallCaster& walls, const WallCaster::Hit& hit, const Point
     return fit;
 }
 
+bool solidAt(const WallCaster& walls, double x, double y) {
+    const auto cell = walls.grid().cellAt({x, y});
+    return !cell || walls.solid(cell->col, cell->row);
+}
+
+/// The nearest place along the wall (within 0.6 m) where a code of half-width `half` lies on the wall
+/// all across: free space at its face, wall within 3 to 15 cm behind it (the steps of a wall at an
+/// angle to the grid). Nullopt when there is none.
+std::optional<Point2D> slideOntoWall(const WallCaster& walls, const Point2D& centre, double theta,
+                                     double half) {
+    const double nx = std::cos(theta), ny = std::sin(theta), tx = -ny, ty = nx;
+    for (int i = 0; i <= 60; ++i) {
+        const double offset = (i % 2 == 0 ? 1 : -1) * 0.02 * ((i + 1) / 2);
+        const Point2D c{centre.x + offset * tx, centre.y + offset * ty};
+        bool fits = true;
+        for (double k = -half; k <= half + 1e-9 && fits; k += 0.01) {
+            const double px = c.x + k * tx, py = c.y + k * ty;
+            bool behind = false;
+            for (double d = 0.03; d <= 0.15 + 1e-9 && !behind; d += 0.03)
+                behind = solidAt(walls, px - d * nx, py - d * ny);
+            fits = behind && !solidAt(walls, px, py);
+        }
+        if (fits)
+            return c;
+    }
+    return std::nullopt;
+}
+
 std::optional<WallFit> wallFacedBy(const WallCaster& walls, const Pose2D& poi) {
     const Point2D from{poi.x, poi.y};
     WallCaster::Hit best = walls.cast(from, poi.theta, kWallSearchM);
     if (best.distance >= kWallSearchM) {
+        best.distance = kNearestWallSearchM;
         for (int i = 0; i < 144; ++i) {
             const WallCaster::Hit h =
-                walls.cast(from, poi.theta + i * 2.0 * std::numbers::pi / 144, kWallSearchM);
+                walls.cast(from, poi.theta + i * 2.0 * std::numbers::pi / 144, kNearestWallSearchM);
             if (h.distance < best.distance)
                 best = h;
         }
     }
-    if (best.distance >= kWallSearchM || best.distance <= 0.0)
+    if (best.distance >= kNearestWallSearchM || best.distance <= 0.0)
         return std::nullopt;
     return fitWall(walls, best, from);
 }
@@ -232,9 +264,9 @@ Result<Scene> buildScene(const Project& project, const QString& projectPath, con
     for (const Poi* poi : project.poisOnMap(mapId)) {
         const std::optional<WallFit> wall = wallFacedBy(*scene.walls, poi->pose);
         if (!wall) {
-            scene.warnings << QStringLiteral("POI '%1' faces no wall within %2 m: no doorplate")
+            scene.warnings << QStringLiteral("POI '%1' has no wall within %2 m: no doorplate")
                                   .arg(poi->name)
-                                  .arg(kWallSearchM);
+                                  .arg(kNearestWallSearchM);
             continue;
         }
         DoorplatePayload payload = payloadForPoi(project, *poi, options.codeWidthMm);
@@ -251,8 +283,16 @@ Result<Scene> buildScene(const Project& project, const QString& projectPath, con
         if (!symbol)
             return Error{projectPath, QStringLiteral("pois.%1").arg(poi->id), symbol.error().message, {}};
         const double theta = std::atan2(wall->normal.y, wall->normal.x);
-        const double x = wall->point.x + kFaceOffsetM * wall->normal.x;
-        const double y = wall->point.y + kFaceOffsetM * wall->normal.y;
+        double x = wall->point.x + kFaceOffsetM * wall->normal.x;
+        double y = wall->point.y + kFaceOffsetM * wall->normal.y;
+        const double half = options.codeWidthMm / 2000.0 * (1.0 + 4.0 / symbol.value().cols);
+        if (const auto slid = slideOntoWall(*scene.walls, {x, y}, theta, half)) {
+            x = slid->x;
+            y = slid->y;
+        } else {
+            scene.warnings
+                << QStringLiteral("the doorplate of '%1' does not lie flat on its wall").arg(poi->name);
+        }
         SimCode code = plainCode(symbol.value(), options.codeWidthMm / 1000.0, 2, 0.01,
                                  wallCodePose(x, y, kDoorplateHeightM, theta));
         code.kind = CodeKind::Doorplate;
