@@ -303,6 +303,28 @@ TEST(ExplorationSimRun, EveryIcuDoorplateIsSeenFromSeveralAngles) {
     EXPECT_GT(withCode, 10);
 }
 
+// On every map of the demo hospital each POI gets a doorplate, and the route sees each one in three
+// frames or more.
+TEST(ExplorationSimRun, EveryDemoDoorplateIsSeen) {
+    for (const LocalMap& map : demo().project.maps) {
+        const auto run = planRun(demo().project, demo().path, map.id, {});
+        ASSERT_TRUE(run.ok()) << map.id.toStdString() << ": " << run.error().toString().toStdString();
+        const PlannedRun& r = run.value();
+        std::map<int, int> seen;
+        for (const FramePlan& f : r.frames)
+            for (const Sighting& s : f.sightings)
+                ++seen[s.code];
+        int doorplates = 0;
+        for (int i = 0; i < int(r.scene.codes.size()); ++i)
+            if (r.scene.codes[std::size_t(i)].kind == CodeKind::Doorplate) {
+                ++doorplates;
+                EXPECT_GE(seen[i], 3)
+                    << map.id.toStdString() << ": " << r.scene.codes[std::size_t(i)].poiName.toStdString();
+            }
+        EXPECT_EQ(doorplates, int(demo().project.poisOnMap(map.id).size())) << map.id.toStdString();
+    }
+}
+
 // OpenCV's ArUco detector finds the ceiling marker in the frame that sees it largest (with its white
 // margin in the picture too).
 TEST(ExplorationSimRun, OpenCvFindsTheCeilingMarker) {
