@@ -51,3 +51,9 @@ target_link_libraries(waymark_exploration_bench PRIVATE waymark_io benchmark::be
                                                         opencv_imgcodecs)
 target_compile_definitions(waymark_exploration_bench PRIVATE ZX_USE_UTF8)
 waymark_defaults(waymark_exploration_bench)
+
+# Issue 11: the exploration-run simulator per frame (rendering, sensor effects, JPEG apart).
+add_executable(waymark_explore_sim_bench explore_sim_bench.cpp)
+target_link_libraries(waymark_explore_sim_bench PRIVATE waymark_explore_sim benchmark::benchmark opencv_imgcodecs)
+target_compile_definitions(waymark_explore_sim_bench PRIVATE WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+waymark_defaults(waymark_explore_sim_bench)

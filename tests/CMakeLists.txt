@@ -80,10 +80,11 @@ target_compile_definitions(waymark_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:
 
 waymark_test(waymark_gui_tests WIDGETS
     SOURCES gui/main_window_test.cpp gui/editing_test.cpp gui/large_map_test.cpp gui/live_gui_test.cpp
-            gui/simulated_fleet_test.cpp gui/gui_test_helpers.cpp
+            gui/simulated_fleet_test.cpp gui/annotate_run_dialog_test.cpp gui/gui_test_helpers.cpp
     LIBS waymark_gui)
-add_dependencies(waymark_gui_tests waymark-sim)
-target_compile_definitions(waymark_gui_tests PRIVATE WAYMARK_SIM_PROGRAM="$<TARGET_FILE:waymark-sim>")
+add_dependencies(waymark_gui_tests waymark-sim waymark-explore-sim)
+target_compile_definitions(waymark_gui_tests PRIVATE WAYMARK_SIM_PROGRAM="$<TARGET_FILE:waymark-sim>"
+                                                     WAYMARK_EXPLORE_SIM="$<TARGET_FILE:waymark-explore-sim>")
 
 # map-info checked against an independent reading of the maps (pure Python, no shared code).
 add_test(NAME map_info_independent_counts
@@ -155,3 +156,25 @@ waymark_test(waymark_exploration_tests
     SOURCES exploration/run_files_test.cpp exploration/code_detector_test.cpp exploration/code_pose_test.cpp
             exploration/annotation_plan_test.cpp
     LIBS waymark_io opencv_core opencv_imgproc)
+
+# The exploration-run simulator (issue 11): in process (its camera against OpenCV, its edges against exact
+# areas, its codes against zxing-cpp, the ICU run), and waymark-explore-sim end to end, its files read back
+# with yaml-cpp, cv::FileStorage and plain parsing.
+waymark_test(waymark_explore_sim_tests
+    SOURCES sim/exploration_sim_test.cpp
+    LIBS waymark_explore_sim opencv_calib3d opencv_imgcodecs ZXing::ZXing)
+target_compile_definitions(waymark_explore_sim_tests PRIVATE ZX_USE_UTF8)
+waymark_test(waymark_explore_sim_cli_tests
+    SOURCES sim/exploration_sim_cli_test.cpp
+    LIBS opencv_core opencv_calib3d opencv_imgcodecs yaml-cpp Eigen3::Eigen)
+add_dependencies(waymark_explore_sim_cli_tests waymark-explore-sim)
+target_compile_definitions(waymark_explore_sim_cli_tests PRIVATE WAYMARK_EXPLORE_SIM="$<TARGET_FILE:waymark-explore-sim>")
+
+# Maps that annotate themselves, end to end: waymark-explore-sim renders a run of the demo's ICU, waymark
+# annotate places its codes again, the simulator's ground truth judges; waymark decode against ZXingReader.
+waymark_test(waymark_annotate_cli_tests
+    SOURCES exploration/annotate_cli_test.cpp
+    LIBS Qt6::Core)
+add_dependencies(waymark_annotate_cli_tests waymark waymark-explore-sim)
+target_compile_definitions(waymark_annotate_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:waymark>"
+                                                              WAYMARK_EXPLORE_SIM="$<TARGET_FILE:waymark-explore-sim>")
