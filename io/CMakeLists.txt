@@ -14,7 +14,10 @@ add_library(waymark_io STATIC
     map_image_renderer.cpp
     pgm_image.cpp
     plate_logo.cpp
+    csv_fields.cpp
     pressure_log.cpp
+    pressure_map_image.cpp
+    pressure_trajectory.cpp
     pressure_reference_json.cpp
     project_file.cpp
     project_summary.cpp

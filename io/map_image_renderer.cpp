@@ -68,6 +68,15 @@ void drawLegend(QPainter& painter, const LocalMap& map, const OccupancyGrid& gri
 
 } // namespace
 
+double mapImagePixelsPerCell(const OccupancyGrid& grid, int longestSidePx) {
+    const int longest = std::max(grid.width(), grid.height());
+    if (longest < longestSidePx)
+        return std::max(1, longestSidePx / longest);
+    if (longest > longestSidePx)
+        return double(longestSidePx) / longest;
+    return 1.0;
+}
+
 QTransform mapToImageTransform(const OccupancyGrid& grid, double pixelsPerCell) {
     // map frame -> grid cells (undo the origin pose, divide by resolution) -> image (flip y).
     const Pose2D& o = grid.origin();
@@ -123,12 +132,7 @@ QImage renderAnnotatedMap(const Project& project, const LocalMap& map, const Map
     if (!map.grid || map.grid->isEmpty())
         return {};
     const OccupancyGrid& grid = *map.grid;
-    const int longest = std::max(grid.width(), grid.height());
-    double pixelsPerCell = 1.0;
-    if (longest < options.longestSidePx)
-        pixelsPerCell = std::max(1, options.longestSidePx / longest);
-    else if (longest > options.longestSidePx)
-        pixelsPerCell = double(options.longestSidePx) / longest;
+    const double pixelsPerCell = mapImagePixelsPerCell(grid, options.longestSidePx);
 
     const QImage cells =
         renderGridRegion(grid, QRect(0, 0, grid.width(), grid.height()), cellPalette(options.scheme));

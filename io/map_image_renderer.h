@@ -18,6 +18,9 @@ struct MapImageOptions {
     bool legend = true;
 };
 
+/// The scale renderAnnotatedMap draws `grid` at: whole pixels per cell up to `longestSidePx`, or less.
+double mapImagePixelsPerCell(const OccupancyGrid& grid, int longestSidePx);
+
 /// Map-frame metres -> image pixels for a grid drawn at `pixelsPerCell` (image row 0 at the top).
 QTransform mapToImageTransform(const OccupancyGrid& grid, double pixelsPerCell);
 

@@ -1,5 +1,7 @@
 #include "pressure_log.h"
 
+#include "csv_fields.h"
+
 #include <QFile>
 #include <QSaveFile>
 
@@ -15,151 +17,14 @@ namespace waymark {
 
 namespace {
 
+using namespace csv;
+
 constexpr int kMaxNotes = 20;
 
-std::string_view trim(std::string_view s) {
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r'))
-        s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
-        s.remove_suffix(1);
-    if (s.size() >= 2 && s.front() == '"' && s.back() == '"')
-        s = s.substr(1, s.size() - 2);
-    return s;
-}
-
-/// Splits one line into fields (quotes respected, no escaped quotes inside fields: CSV loggers write none).
-void splitLine(std::string_view line, char delimiter, std::vector<std::string_view>& fields) {
-    fields.clear();
-    std::size_t start = 0;
-    bool quoted = false;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-        const char c = line[i];
-        if (c == '"')
-            quoted = !quoted;
-        else if (c == delimiter && !quoted) {
-            fields.push_back(trim(line.substr(start, i - start)));
-            start = i + 1;
-        }
-    }
-    fields.push_back(trim(line.substr(start)));
-}
-
-enum class NumberParse { Ok, Missing, Invalid };
-
-NumberParse parseNumber(std::string_view s, bool decimalComma, double& out) {
-    if (s.empty())
-        return NumberParse::Missing;
-    char buffer[64];
-    if (decimalComma) {
-        if (s.size() >= sizeof buffer)
-            return NumberParse::Invalid;
-        std::copy(s.begin(), s.end(), buffer);
-        std::replace(buffer, buffer + s.size(), ',', '.');
-        s = std::string_view(buffer, s.size());
-    }
-    if (s.front() == '+')
-        s.remove_prefix(1);
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-    if (ec != std::errc() || end != s.data() + s.size())
-        return NumberParse::Invalid;
-    return std::isfinite(out) ? NumberParse::Ok : NumberParse::Missing; // "nan", "inf": no reading
-}
-
-int digits(std::string_view s, std::size_t at, std::size_t count, bool& ok) {
-    int v = 0;
-    if (at + count > s.size()) {
-        ok = false;
-        return 0;
-    }
-    for (std::size_t i = at; i < at + count; ++i) {
-        if (s[i] < '0' || s[i] > '9') {
-            ok = false;
-            return 0;
-        }
-        v = v * 10 + (s[i] - '0');
-    }
-    return v;
-}
-
-/// Days since 1970-01-01 of a civil date (H. Hinnant's algorithm).
-long long daysFromCivil(int y, int m, int d) {
-    y -= m <= 2;
-    const long long era = (y >= 0 ? y : y - 399) / 400;
-    const unsigned yoe = unsigned(y - era * 400);
-    const unsigned doy = unsigned((153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1);
-    const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
-    return era * 146097 + (long long)doe - 719468;
-}
-
-/// "YYYY-MM-DD[T| ]HH:MM[:SS[.fff]][Z|±HH[:MM]]" as seconds since 1970 UTC (no zone: taken as UTC).
-std::optional<double> parseIso8601(std::string_view s) {
-    bool ok = true;
-    const int year = digits(s, 0, 4, ok);
-    if (!ok || s.size() < 16 || s[4] != '-' || s[7] != '-' || (s[10] != 'T' && s[10] != ' ') || s[13] != ':')
-        return std::nullopt;
-    const int month = digits(s, 5, 2, ok);
-    const int day = digits(s, 8, 2, ok);
-    const int hour = digits(s, 11, 2, ok);
-    const int minute = digits(s, 14, 2, ok);
-    if (!ok || month < 1 || month > 12 || day < 1 || day > 31 || hour > 23 || minute > 59)
-        return std::nullopt;
-    double seconds = 0.0;
-    std::size_t i = 16;
-    if (i < s.size() && s[i] == ':') {
-        const int sec = digits(s, i + 1, 2, ok);
-        if (!ok || sec > 60)
-            return std::nullopt;
-        seconds = sec;
-        i += 3;
-        if (i < s.size() && (s[i] == '.' || s[i] == ',')) {
-            double scale = 0.1;
-            ++i;
-            const std::size_t fracStart = i;
-            for (; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i, scale /= 10)
-                seconds += (s[i] - '0') * scale;
-            if (i == fracStart)
-                return std::nullopt;
-        }
-    }
-    double offset = 0.0;
-    if (i < s.size()) {
-        if (s[i] == 'Z' || s[i] == 'z') {
-            ++i;
-        } else if (s[i] == '+' || s[i] == '-') {
-            const int sign = s[i] == '+' ? 1 : -1;
-            const int oh = digits(s, i + 1, 2, ok);
-            i += 3;
-            int om = 0;
-            if (i < s.size()) {
-                if (s[i] == ':')
-                    ++i;
-                om = digits(s, i, 2, ok);
-                i += 2;
-            }
-            if (!ok)
-                return std::nullopt;
-            offset = sign * (oh * 3600.0 + om * 60.0);
-        }
-    }
-    if (i != s.size())
-        return std::nullopt;
-    return double(daysFromCivil(year, month, day)) * 86400.0 + hour * 3600.0 + minute * 60.0 + seconds -
-           offset;
-}
-
-/// The unit written in a header: "Pressure (hPa)" -> "hpa", "time_s" -> "s", "[Pa]" -> "pa".
-QString headerUnit(const QString& name) {
-    const int open = std::max(name.lastIndexOf(QLatin1Char('(')), name.lastIndexOf(QLatin1Char('[')));
-    if (open >= 0) {
-        QString unit = name.mid(open + 1);
-        unit.chop(unit.endsWith(QLatin1Char(')')) || unit.endsWith(QLatin1Char(']')) ? 1 : 0);
-        return unit.trimmed();
-    }
-    const int sep = std::max(name.lastIndexOf(QLatin1Char('_')), name.lastIndexOf(QLatin1Char(' ')));
-    return sep >= 0 ? name.mid(sep + 1) : QString();
-}
-
-bool isTimeName(const QString& n) {
+bool isTimeName(QString n) {
+    n.remove(QLatin1String("altimeter")); // iOS SensorLog: altimeterPressure(kPa) is no time
+    if (n.contains(QLatin1String("altitude")) || n.contains(QLatin1String("press")))
+        return false;
     return n.contains(QLatin1String("time")) || n.contains(QLatin1String("date")) ||
            n.contains(QLatin1String("elapsed")) || n == QLatin1String("t") ||
            n.startsWith(QLatin1String("t ")) || n.startsWith(QLatin1String("t_")) ||
@@ -238,6 +103,25 @@ struct Column {
     QString name;
 };
 
+bool isInteger(std::string_view s) {
+    return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+/// The columns of a line of `ros2 topic echo --csv` of sensor_msgs/msg/FluidPressure (no header is
+/// written; the fields in message order: header.stamp.sec, header.stamp.nanosec, header.frame_id,
+/// fluid_pressure in Pa, variance), or nothing when the line is not one.
+std::optional<QStringList> rosFluidPressureColumns(const std::vector<std::string_view>& fields) {
+    double v = 0;
+    if (fields.size() != 5 || !isInteger(fields[0]) || !isInteger(fields[1]) || fields[1].size() > 9 ||
+        parseNumber(fields[2], false, v) == NumberParse::Ok ||
+        parseNumber(fields[3], false, v) != NumberParse::Ok ||
+        parseNumber(fields[4], false, v) != NumberParse::Ok)
+        return std::nullopt;
+    return QStringList{QStringLiteral("header.stamp.sec"), QStringLiteral("header.stamp.nanosec"),
+                       QStringLiteral("header.frame_id"), QStringLiteral("fluid_pressure"),
+                       QStringLiteral("variance")};
+}
+
 Error fileError(const QString& path, const QString& location, const QString& message) {
     return Error{path, location, message, {}};
 }
@@ -261,7 +145,9 @@ Result<PressureLog> parsePressureLog(std::string_view text, const QString& path)
         return true;
     };
     std::string_view header;
+    std::size_t headerPos = 0;
     for (;;) {
+        headerPos = pos;
         if (!nextLine(header))
             return fileError(path, {}, QStringLiteral("empty file: expected a header line and samples"));
         const std::string_view t = trim(header);
@@ -295,7 +181,24 @@ Result<PressureLog> parsePressureLog(std::string_view text, const QString& path)
     std::vector<Column> timeCandidates;
     Column pressure;
     Column temperature;
-    for (int i = 0; i < names.size(); ++i) {
+    Column nanoseconds; // ROS 2 stamps: seconds and nanoseconds in two columns
+    if (const auto rosNames = rosFluidPressureColumns(fields)) {
+        // `ros2 topic echo --csv` writes no header: the data start on this line.
+        names = *rosNames;
+        pos = headerPos;
+        --lineNumber;
+        timeCandidates.push_back({0, names[0]});
+        nanoseconds = {1, names[1]};
+        pressure = {3, names[3]};
+    } else if (double v = 0; fields.size() >= 2 && parseNumber(fields[0], false, v) == NumberParse::Ok &&
+                             parseNumber(fields[1], false, v) == NumberParse::Ok) {
+        return fileError(path, QStringLiteral("line %1").arg(headerLine),
+                         QStringLiteral("no header line: the first line holds numbers (expected a header "
+                                        "naming a time and a pressure column, or the output of `ros2 topic "
+                                        "echo --csv` of sensor_msgs/FluidPressure: sec, nanosec, frame_id, "
+                                        "fluid_pressure, variance)"));
+    }
+    for (int i = 0; i < names.size() && nanoseconds.index < 0; ++i) {
         const QString n = names[i].toLower();
         if (isTimeName(n))
             timeCandidates.push_back({i, names[i]});
@@ -354,37 +257,29 @@ Result<PressureLog> parsePressureLog(std::string_view text, const QString& path)
             path, QStringLiteral("line %1").arg(dataStartLine),
             QStringLiteral("no readable pressure in the first rows of column “%1”").arg(pressure.name));
 
-    Column time;
-    TimeKind timeKind = TimeKind::Seconds;
-    {
-        // Prefer a column with absolute times (it lets a reference log be aligned by clock).
-        int bestRank = -1;
-        for (const Column& c : timeCandidates) {
-            std::optional<TimeKind> kind;
-            for (const auto& row : firstRows)
-                if (std::size_t(c.index) < row.size() && !row[std::size_t(c.index)].empty()) {
-                    kind =
-                        classifyTime(headerUnit(c.name.toLower()), row[std::size_t(c.index)], decimalComma);
-                    break;
-                }
-            if (!kind)
-                continue;
-            const int rank = *kind == TimeKind::Seconds ? 0 : 1;
-            if (rank > bestRank) {
-                bestRank = rank;
-                time = c;
-                timeKind = *kind;
+    // The time columns that can be read, absolute clocks first (they let a reference log be aligned by
+    // clock); the next one is taken when a column turns out to be degenerate.
+    struct TimeChoice {
+        Column column;
+        TimeKind kind;
+    };
+    std::vector<TimeChoice> timeChoices;
+    for (const Column& c : timeCandidates) {
+        for (const auto& row : firstRows)
+            if (std::size_t(c.index) < row.size() && !row[std::size_t(c.index)].empty()) {
+                if (const auto kind =
+                        classifyTime(headerUnit(c.name.toLower()), row[std::size_t(c.index)], decimalComma))
+                    timeChoices.push_back({c, *kind});
+                break;
             }
-        }
-        if (time.index < 0)
-            return fileError(
-                path, QStringLiteral("line %1").arg(dataStartLine),
-                QStringLiteral("the time column “%1” holds neither numbers nor ISO 8601 timestamps")
-                    .arg(timeCandidates.front().name));
     }
-    double relativeScale = 1.0; // a relative time column in ms
-    if (timeKind == TimeKind::Seconds && headerUnit(time.name.toLower()) == QLatin1String("ms"))
-        relativeScale = 1e-3;
+    std::stable_sort(timeChoices.begin(), timeChoices.end(), [](const TimeChoice& a, const TimeChoice& b) {
+        return (a.kind != TimeKind::Seconds) > (b.kind != TimeKind::Seconds);
+    });
+    if (timeChoices.empty())
+        return fileError(path, QStringLiteral("line %1").arg(dataStartLine),
+                         QStringLiteral("the time column “%1” holds neither numbers nor ISO 8601 timestamps")
+                             .arg(timeCandidates.front().name));
 
     // Pressure unit: the header's, checked against the magnitude of the values.
     std::vector<double> sorted = pressureSample;
@@ -420,122 +315,185 @@ Result<PressureLog> parsePressureLog(std::string_view text, const QString& path)
                          : byMagnitude == QLatin1String("kPa") ? 10.0
                                                                : 1.0;
 
-    // The rows.
+    // The rows, read again with the next time column when the first one is degenerate.
     PressureLog log;
-    log.timeColumn = time.name;
-    log.timeFormat = toString(timeKind);
-    log.pressureColumn = pressure.name;
-    log.pressureUnit = byMagnitude;
-    log.temperatureColumn = temperature.index >= 0 ? temperature.name : QString();
-    const bool absolute = timeKind != TimeKind::Seconds;
-    const double scale = absolute ? timeScale(timeKind) : relativeScale;
-    const int needed = std::max({time.index, pressure.index, temperature.index}) + 1;
+    QStringList timeNotes;
     std::vector<double> times;
     std::vector<double> pressures;
     std::vector<double> temperatures;
     std::vector<int> lines;
-    const std::size_t estimate = text.size() / std::max<std::size_t>(8, header.size() / 2 + 4);
-    times.reserve(estimate);
-    pressures.reserve(estimate);
-    lines.reserve(estimate);
-    if (temperature.index >= 0)
-        temperatures.reserve(estimate);
-    std::size_t missing = 0;
-    auto note = [&](int line, const QString& message) {
-        if (log.notes.size() < kMaxNotes)
-            log.notes << QStringLiteral("line %1: %2").arg(line).arg(message);
-    };
-    bool temperatureInKelvin = false;
-    bool temperatureDecided = false;
+    Column time;
+    bool absolute = false;
     double epochBase = 0.0; // absolute times are kept relative to the first row to keep precision
-    bool haveBase = false;
+    double epochScale = 1.0;
+    bool temperatureDecided = false;
+    for (std::size_t choice = 0;; ++choice) {
+        time = timeChoices[choice].column;
+        const TimeKind timeKind = timeChoices[choice].kind;
+        log = PressureLog{};
+        log.notes = timeNotes;
+        log.timeColumn = time.name;
+        log.timeFormat =
+            nanoseconds.index >= 0 ? QStringLiteral("ROS stamp (sec, nanosec)") : toString(timeKind);
+        log.pressureColumn = pressure.name;
+        log.pressureUnit = byMagnitude;
+        log.temperatureColumn = temperature.index >= 0 ? temperature.name : QString();
+        absolute = timeKind != TimeKind::Seconds;
+        const double relativeScale = // a relative time column in ms
+            headerUnit(time.name.toLower()) == QLatin1String("ms") ? 1e-3 : 1.0;
+        const double scale = absolute ? timeScale(timeKind) : relativeScale;
+        epochScale = scale;
+        const int needed = std::max({time.index, pressure.index, temperature.index, nanoseconds.index}) + 1;
+        times.clear();
+        pressures.clear();
+        temperatures.clear();
+        lines.clear();
+        const std::size_t estimate = text.size() / std::max<std::size_t>(8, header.size() / 2 + 4);
+        times.reserve(estimate);
+        pressures.reserve(estimate);
+        lines.reserve(estimate);
+        if (temperature.index >= 0)
+            temperatures.reserve(estimate);
+        std::size_t missing = 0;
+        auto note = [&](int line, const QString& message) {
+            if (log.notes.size() < kMaxNotes)
+                log.notes << QStringLiteral("line %1: %2").arg(line).arg(message);
+        };
+        bool temperatureInKelvin = false;
+        temperatureDecided = false;
+        bool haveBase = false;
+        int otherUnitLine = 0; // the first row whose value is an air pressure in another unit
+        double otherUnitValue = 0;
 
-    pos = dataStart;
-    lineNumber = dataStartLine;
-    std::string_view line;
-    while (nextLine(line)) {
-        // Fast path: no quotes, split by hand.
-        if (line.empty() || (line.size() == 1 && line[0] == '\r'))
-            continue;
-        splitLine(line, delimiter, fields);
-        if (fields.size() == 1 && fields[0].empty())
-            continue;
-        ++log.dataRows;
-        if (int(fields.size()) < needed) {
-            ++log.skippedRows;
-            note(lineNumber,
-                 QStringLiteral("%1 field(s), expected at least %2").arg(fields.size()).arg(needed));
-            continue;
-        }
-        double p = 0;
-        const NumberParse pp = parseNumber(fields[std::size_t(pressure.index)], decimalComma, p);
-        if (pp == NumberParse::Missing) {
-            ++log.skippedRows;
-            ++missing;
-            note(lineNumber, QStringLiteral("no pressure (empty or NaN)"));
-            continue;
-        }
-        if (pp == NumberParse::Invalid) {
-            ++log.skippedRows;
-            note(lineNumber,
-                 QStringLiteral("pressure “%1” is not a number")
-                     .arg(QString::fromUtf8(fields[std::size_t(pressure.index)].data(),
-                                            qsizetype(fields[std::size_t(pressure.index)].size()))));
-            continue;
-        }
-        p *= toHpa;
-        if (p < 300 || p > 1100) {
-            ++log.skippedRows;
-            note(lineNumber, QStringLiteral("pressure %1 hPa is outside 300–1100 hPa").arg(p));
-            continue;
-        }
-        double t = 0;
-        const std::string_view tf = fields[std::size_t(time.index)];
-        if (timeKind == TimeKind::Iso) {
-            const auto iso = parseIso8601(tf);
-            if (!iso) {
+        pos = dataStart;
+        lineNumber = dataStartLine;
+        std::string_view line;
+        while (nextLine(line)) {
+            // Fast path: no quotes, split by hand.
+            if (line.empty() || (line.size() == 1 && line[0] == '\r'))
+                continue;
+            splitLine(line, delimiter, fields);
+            if (fields.size() == 1 && fields[0].empty())
+                continue;
+            ++log.dataRows;
+            if (int(fields.size()) < needed) {
                 ++log.skippedRows;
-                note(lineNumber, QStringLiteral("time “%1” is not an ISO 8601 timestamp")
+                note(lineNumber,
+                     QStringLiteral("%1 field(s), expected at least %2").arg(fields.size()).arg(needed));
+                continue;
+            }
+            double p = 0;
+            const NumberParse pp = parseNumber(fields[std::size_t(pressure.index)], decimalComma, p);
+            if (pp == NumberParse::Missing) {
+                ++log.skippedRows;
+                ++missing;
+                note(lineNumber, QStringLiteral("no pressure (empty or NaN)"));
+                continue;
+            }
+            if (pp == NumberParse::Invalid) {
+                ++log.skippedRows;
+                note(lineNumber,
+                     QStringLiteral("pressure “%1” is not a number")
+                         .arg(QString::fromUtf8(fields[std::size_t(pressure.index)].data(),
+                                                qsizetype(fields[std::size_t(pressure.index)].size()))));
+                continue;
+            }
+            const double raw = p;
+            p *= toHpa;
+            if (p < 300 || p > 1100) {
+                for (double other : {0.01, 1.0, 10.0})
+                    if (other != toHpa && raw * other >= 300 && raw * other <= 1100 && otherUnitLine == 0) {
+                        otherUnitLine = lineNumber;
+                        otherUnitValue = raw;
+                    }
+                ++log.skippedRows;
+                note(lineNumber, QStringLiteral("pressure %1 hPa is outside 300–1100 hPa").arg(p));
+                continue;
+            }
+            double t = 0;
+            const std::string_view tf = fields[std::size_t(time.index)];
+            if (timeKind == TimeKind::Iso) {
+                const auto iso = parseIso8601(tf);
+                if (!iso) {
+                    ++log.skippedRows;
+                    note(lineNumber, QStringLiteral("time “%1” is not an ISO 8601 timestamp")
+                                         .arg(QString::fromUtf8(tf.data(), qsizetype(tf.size()))));
+                    continue;
+                }
+                t = *iso;
+            } else if (parseNumber(tf, decimalComma, t) != NumberParse::Ok) {
+                ++log.skippedRows;
+                note(lineNumber, QStringLiteral("time “%1” is not a number")
                                      .arg(QString::fromUtf8(tf.data(), qsizetype(tf.size()))));
                 continue;
             }
-            t = *iso;
-        } else if (parseNumber(tf, decimalComma, t) != NumberParse::Ok) {
-            ++log.skippedRows;
-            note(lineNumber, QStringLiteral("time “%1” is not a number")
-                                 .arg(QString::fromUtf8(tf.data(), qsizetype(tf.size()))));
-            continue;
-        }
-        if (!haveBase) {
-            epochBase = t;
-            haveBase = true;
-        }
-        times.push_back((t - epochBase) * scale);
-        pressures.push_back(p);
-        lines.push_back(lineNumber);
-        if (temperature.index >= 0) {
-            double c = std::numeric_limits<double>::quiet_NaN();
-            if (parseNumber(fields[std::size_t(temperature.index)], decimalComma, c) != NumberParse::Ok)
-                c = std::numeric_limits<double>::quiet_NaN();
-            if (!temperatureDecided && std::isfinite(c)) {
-                temperatureInKelvin = c > 150; // no indoor air is 150 °C
-                temperatureDecided = true;
+            if (nanoseconds.index >= 0) {
+                double ns = 0;
+                if (parseNumber(fields[std::size_t(nanoseconds.index)], false, ns) != NumberParse::Ok) {
+                    ++log.skippedRows;
+                    note(lineNumber, QStringLiteral("nanosec is not a number"));
+                    continue;
+                }
+                t += ns * 1e-9;
             }
-            temperatures.push_back(temperatureInKelvin ? c - 273.15 : c);
+            if (!haveBase) {
+                epochBase = t;
+                haveBase = true;
+            }
+            times.push_back((t - epochBase) * scale);
+            pressures.push_back(p);
+            lines.push_back(lineNumber);
+            if (temperature.index >= 0) {
+                double c = std::numeric_limits<double>::quiet_NaN();
+                if (parseNumber(fields[std::size_t(temperature.index)], decimalComma, c) != NumberParse::Ok)
+                    c = std::numeric_limits<double>::quiet_NaN();
+                if (!temperatureDecided && std::isfinite(c)) {
+                    temperatureInKelvin = c > 150; // no indoor air is 150 °C
+                    temperatureDecided = true;
+                }
+                temperatures.push_back(temperatureInKelvin ? c - 273.15 : c);
+            }
         }
-    }
-    if (missing > 0 && log.notes.size() < kMaxNotes)
-        log.notes << QStringLiteral("%1 row(s) without a pressure skipped").arg(missing);
-    if (times.empty())
-        return fileError(path, {},
-                         QStringLiteral("no readable samples (%1 row(s) skipped)").arg(log.skippedRows));
-    if (log.skippedRows * 10 > log.dataRows) {
-        Error e = fileError(path, {},
-                            QStringLiteral("%1 of %2 rows cannot be read; is this a pressure log?")
-                                .arg(log.skippedRows)
-                                .arg(log.dataRows));
-        e.details = log.notes;
-        return e;
+        if (missing > 0 && log.notes.size() < kMaxNotes)
+            log.notes << QStringLiteral("%1 row(s) without a pressure skipped").arg(missing);
+        if (times.empty())
+            return fileError(path, {},
+                             QStringLiteral("no readable samples (%1 row(s) skipped)").arg(log.skippedRows));
+        if (otherUnitLine > 0)
+            return fileError(path, QStringLiteral("line %1").arg(otherUnitLine),
+                             QStringLiteral("pressure %1 is in another unit than the rows before it (%2): "
+                                            "mixed units, two logs joined? Split the file or convert it")
+                                 .arg(otherUnitValue)
+                                 .arg(byMagnitude));
+        if (log.skippedRows * 10 > log.dataRows) {
+            Error e = fileError(path, {},
+                                QStringLiteral("%1 of %2 rows cannot be read; is this a pressure log?")
+                                    .arg(log.skippedRows)
+                                    .arg(log.dataRows));
+            e.details = log.notes;
+            return e;
+        }
+        // A degenerate time column (one value, or rounded so that most rows share one: a spreadsheet
+        // turned 1681643423393773000 into 1.68164E+18) is no clock: take the next time column.
+        std::size_t repeats = 0;
+        for (std::size_t i = 1; i < times.size(); ++i)
+            repeats += times[i] == times[i - 1];
+        if (times.size() < 2 || repeats * 2 < times.size() - 1)
+            break;
+        const QString what =
+            repeats + 1 == times.size()
+                ? QStringLiteral("the time column “%1” holds the same value on all %2 rows")
+                      .arg(time.name)
+                      .arg(times.size())
+                : QStringLiteral("the time column “%1” repeats its value on %2 of %3 rows (rounded?)")
+                      .arg(time.name)
+                      .arg(repeats)
+                      .arg(times.size());
+        if (choice + 1 == timeChoices.size())
+            return fileError(path, QStringLiteral("line %1").arg(lines.front()),
+                             what + QStringLiteral(": no usable time; export the log with its times at full "
+                                                   "precision (or with a seconds_elapsed column)"));
+        timeNotes << what + QStringLiteral("; using “%1” instead").arg(timeChoices[choice + 1].column.name);
     }
 
     // Order: sort small steps back, refuse large ones.
@@ -606,7 +564,7 @@ Result<PressureLog> parsePressureLog(std::string_view text, const QString& path)
     for (double& t : times)
         t -= first;
     if (absolute)
-        s.startEpochS = epochBase * scale + first;
+        s.startEpochS = epochBase * epochScale + first;
     s.timeS = std::move(times);
     s.pressureHpa = std::move(pressures);
     if (temperature.index >= 0 && temperatureDecided)

@@ -8,6 +8,8 @@ add_library(waymark_model STATIC
     doorplate_template.cpp
     floor_import.cpp
     floor_segmentation.cpp
+    pressure_changepoints.cpp
+    pressure_map.cpp
     edge_cost_schedule.cpp
     geometry.cpp
     grid_planner.cpp

@@ -1,6 +1,7 @@
 #include "floor_segmentation.h"
 
 #include "barometry.h"
+#include "pressure_changepoints.h"
 
 #include <algorithm>
 #include <cmath>
@@ -99,6 +100,8 @@ struct Run {
 /// transition average only their own samples.
 struct Plateau {
     Run span;
+    double startS = 0; ///< where the stay begins: its first sample's time, or the refined boundary
+    double endS = 0;
     double sum = 0;
     double squares = 0;
     std::size_t count = 0;
@@ -107,7 +110,7 @@ struct Plateau {
 };
 
 Plateau measurePlateau(const PressureSeries& s, Run span, double trimS) {
-    Plateau p{span};
+    Plateau p{span, s.timeS[span.first], s.timeS[span.last]};
     const double from = s.timeS[span.first] + trimS;
     const double to = s.timeS[span.last] - trimS;
     auto accumulate = [&](bool trimmed) {
@@ -139,10 +142,20 @@ double meanTemperatureK(const PressureSeries& s) {
 } // namespace
 
 QString toString(ThresholdMethod method) {
-    return method == ThresholdMethod::Robust ? QStringLiteral("robust") : QStringLiteral("thesis");
+    switch (method) {
+    case ThresholdMethod::ChangePoint:
+        return QStringLiteral("changepoint");
+    case ThresholdMethod::Robust:
+        return QStringLiteral("robust");
+    case ThresholdMethod::Thesis:
+        return QStringLiteral("thesis");
+    }
+    return {};
 }
 
 std::optional<ThresholdMethod> thresholdMethodFromString(const QString& text) {
+    if (text == QLatin1String("changepoint"))
+        return ThresholdMethod::ChangePoint;
     if (text == QLatin1String("robust"))
         return ThresholdMethod::Robust;
     if (text == QLatin1String("thesis"))
@@ -174,45 +187,14 @@ std::vector<double> doubleExponentialSmoothing(const std::vector<double>& y, dou
     return s;
 }
 
-Result<Segmentation> segmentPressure(const PressureSeries& series, const SegmentationParameters& parameters) {
+namespace {
+
+/// The thesis's detector (and its robust variant): smoothing, ΔP, a threshold, runs of transition
+/// samples, the plateaus between them.
+std::vector<Plateau> smoothedPlateaus(const PressureSeries& series, const SegmentationParameters& parameters,
+                                      Segmentation& r) {
     const std::size_t n = series.size();
-    if (n < 3 || series.pressureHpa.size() != n)
-        return Error{
-            {}, {}, QStringLiteral("a pressure log needs at least 3 samples to segment (got %1)").arg(n), {}};
-    if (series.durationS() <= 0)
-        return Error{{}, {}, QStringLiteral("all samples have the same time"), {}};
-
-    Segmentation r;
-    r.parameters = parameters;
     const bool robust = parameters.method == ThresholdMethod::Robust;
-    r.sampleIntervalS = medianSampleIntervalS(series);
-    if (r.sampleIntervalS <= 0)
-        r.sampleIntervalS = series.durationS() / double(n - 1);
-    const auto fromTimeConstant = [&](double tau) { return 1.0 - std::exp(-r.sampleIntervalS / tau); };
-    if (parameters.levelTimeConstantS <= 0 || parameters.trendTimeConstantS <= 0)
-        return parameterError(QStringLiteral("the smoothing time constants must be positive"));
-    r.alpha = parameters.alpha.value_or(fromTimeConstant(parameters.levelTimeConstantS));
-    r.gamma = parameters.gamma.value_or(fromTimeConstant(parameters.trendTimeConstantS));
-    if (!(r.alpha > 0 && r.alpha <= 1) || !(r.gamma > 0 && r.gamma <= 1))
-        return parameterError(
-            QStringLiteral("alpha and gamma must lie in (0, 1] (got %1 and %2)").arg(r.alpha).arg(r.gamma));
-    r.k = parameters.k.value_or(robust ? 5.0 : 2.0);
-    r.minPlateauS = parameters.minPlateauS.value_or(robust ? 15.0 : 0.0);
-    r.edgeTrimS = parameters.edgeTrimS.value_or(parameters.levelTimeConstantS);
-    if (!(r.k > 0) || parameters.mergeGapS < 0 || parameters.sameFloorHpa < 0 || r.minPlateauS < 0 ||
-        r.edgeTrimS < 0 || parameters.minRateHpaPerS < 0)
-        return parameterError(QStringLiteral("k must be positive; merge gap, same-floor threshold, minimum "
-                                             "plateau, edge trim and minimum rate must not be negative"));
-    r.temperatureK = parameters.temperatureK.value_or(meanTemperatureK(series));
-    if (!(r.temperatureK > 150 && r.temperatureK < 350))
-        return parameterError(QStringLiteral("temperature %1 K is not plausible").arg(r.temperatureK));
-    r.parameters.alpha = r.alpha;
-    r.parameters.gamma = r.gamma;
-    r.parameters.k = r.k;
-    r.parameters.minPlateauS = r.minPlateauS;
-    r.parameters.edgeTrimS = r.edgeTrimS;
-    r.parameters.temperatureK = r.temperatureK;
-
     // Smoothing and ΔP.
     r.smoothedHpa = doubleExponentialSmoothing(series.pressureHpa, r.alpha, r.gamma);
     r.deltaHpa.assign(n, 0.0);
@@ -301,14 +283,11 @@ Result<Segmentation> segmentPressure(const PressureSeries& series, const Segment
         r.notes << QStringLiteral("%1 stretch(es) shorter than %2 s counted as part of a transition")
                        .arg(absorbed)
                        .arg(r.minPlateauS);
-    if (plateaus.empty())
-        return Error{{},
-                     {},
-                     QStringLiteral("no floor found: the log is one long transition (no stretch of %1 s "
-                                    "without a pressure change)")
-                         .arg(r.minPlateauS),
-                     {}};
+    return plateaus;
+}
 
+/// Same floors joined and clustered, transitions between the segments, floors ordered by pressure.
+Segmentation finish(const SegmentationParameters& parameters, std::vector<Plateau> plateaus, Segmentation r) {
     // Same floor revisited: cluster the plateau means (sorted; a mean joins the cluster whose running
     // mean it is within sameFloorHpa of).
     auto clusterOf = [&](const std::vector<Plateau>& list) {
@@ -344,6 +323,7 @@ Result<Segmentation> segmentPressure(const PressureSeries& series, const Segment
             if (!next.empty() && cluster[i] == nextCluster.back()) {
                 Plateau& last = next.back();
                 last.span.last = joined[i].span.last;
+                last.endS = joined[i].endS;
                 last.sum += joined[i].sum;
                 last.squares += joined[i].squares;
                 last.count += joined[i].count;
@@ -362,7 +342,7 @@ Result<Segmentation> segmentPressure(const PressureSeries& series, const Segment
     for (std::size_t i = 0; i + 1 < joined.size(); ++i) {
         const std::size_t first = joined[i].span.last + 1;
         const std::size_t last = joined[i + 1].span.first - 1;
-        r.transitions.push_back({first, last, series.timeS[first], series.timeS[last]});
+        r.transitions.push_back({first, last, joined[i].endS, joined[i + 1].startS});
     }
 
     // Floors ordered by pressure, elevations above the lowest.
@@ -377,8 +357,8 @@ Result<Segmentation> segmentPressure(const PressureSeries& series, const Segment
         squares[f] += p.squares;
         counts[f] += double(p.count);
         DetectedFloor& floor = r.floors[f];
-        const double start = series.timeS[p.span.first];
-        const double end = series.timeS[p.span.last];
+        const double start = p.startS;
+        const double end = p.endS;
         floor.spans.emplace_back(start, end);
         floor.durationS += end - start;
         r.segments.push_back({p.span.first, p.span.last, start, end, p.mean(), cluster[i]});
@@ -391,6 +371,85 @@ Result<Segmentation> segmentPressure(const PressureSeries& series, const Segment
         floor.elevationM = barometry::heightAboveM(r.floors[0].meanHpa, floor.meanHpa, r.temperatureK);
     }
     return r;
+}
+
+} // namespace
+
+Result<Segmentation> segmentPressure(const PressureSeries& series, const SegmentationParameters& parameters) {
+    const std::size_t n = series.size();
+    if (n < 3 || series.pressureHpa.size() != n)
+        return Error{
+            {}, {}, QStringLiteral("a pressure log needs at least 3 samples to segment (got %1)").arg(n), {}};
+    if (series.durationS() <= 0)
+        return Error{{}, {}, QStringLiteral("all samples have the same time"), {}};
+
+    Segmentation r;
+    r.parameters = parameters;
+    const bool robust = parameters.method == ThresholdMethod::Robust;
+    const bool changePoint = parameters.method == ThresholdMethod::ChangePoint;
+    r.sampleIntervalS = medianSampleIntervalS(series);
+    if (r.sampleIntervalS <= 0)
+        r.sampleIntervalS = series.durationS() / double(n - 1);
+    const auto fromTimeConstant = [&](double tau) { return 1.0 - std::exp(-r.sampleIntervalS / tau); };
+    if (parameters.levelTimeConstantS <= 0 || parameters.trendTimeConstantS <= 0)
+        return parameterError(QStringLiteral("the smoothing time constants must be positive"));
+    r.alpha = parameters.alpha.value_or(fromTimeConstant(parameters.levelTimeConstantS));
+    r.gamma = parameters.gamma.value_or(fromTimeConstant(parameters.trendTimeConstantS));
+    if (!(r.alpha > 0 && r.alpha <= 1) || !(r.gamma > 0 && r.gamma <= 1))
+        return parameterError(
+            QStringLiteral("alpha and gamma must lie in (0, 1] (got %1 and %2)").arg(r.alpha).arg(r.gamma));
+    r.k = parameters.k.value_or(changePoint ? 4.0 : robust ? 5.0 : 2.0);
+    r.minPlateauS = parameters.minPlateauS.value_or(changePoint ? 8.0 : robust ? 15.0 : 0.0);
+    r.edgeTrimS = parameters.edgeTrimS.value_or(changePoint ? 0.0 : parameters.levelTimeConstantS);
+    if (!(r.k > 0) || parameters.mergeGapS < 0 || parameters.sameFloorHpa < 0 || r.minPlateauS < 0 ||
+        r.edgeTrimS < 0 || parameters.minRateHpaPerS < 0)
+        return parameterError(QStringLiteral("k must be positive; merge gap, same-floor threshold, minimum "
+                                             "plateau, edge trim and minimum rate must not be negative"));
+    r.temperatureK = parameters.temperatureK.value_or(meanTemperatureK(series));
+    if (!(r.temperatureK > 150 && r.temperatureK < 350))
+        return parameterError(QStringLiteral("temperature %1 K is not plausible").arg(r.temperatureK));
+    r.parameters.alpha = r.alpha;
+    r.parameters.gamma = r.gamma;
+    r.parameters.k = r.k;
+    r.parameters.minPlateauS = r.minPlateauS;
+    r.parameters.edgeTrimS = r.edgeTrimS;
+    r.parameters.temperatureK = r.temperatureK;
+
+    std::vector<Plateau> plateaus;
+    if (changePoint) {
+        ChangePointParameters cp;
+        cp.slopeK = r.k;
+        cp.minRateHpaPerS = parameters.minRateHpaPerS;
+        cp.sameLevelHpa = parameters.sameFloorHpa;
+        cp.minPlateauS = r.minPlateauS;
+        const ChangePoints found = findPlateaus(series, cp);
+        r.smoothedHpa = found.fittedHpa;
+        r.deltaHpa.assign(n, 0.0);
+        for (std::size_t t = 1; t < n; ++t)
+            r.deltaHpa[t] = std::abs(r.smoothedHpa[t] - r.smoothedHpa[t - 1]);
+        r.noiseScale = found.noiseHpa;
+        r.threshold = parameters.minRateHpaPerS * r.sampleIntervalS;
+        for (const PlateauSpan& span : found.plateaus) {
+            Plateau p = measurePlateau(series, {span.first, span.last}, r.edgeTrimS);
+            p.startS = span.startS;
+            p.endS = span.endS;
+            plateaus.push_back(p);
+        }
+        if (found.shortStays > 0)
+            r.notes << QStringLiteral("%1 stretch(es) shorter than %2 s counted as part of a transition")
+                           .arg(found.shortStays)
+                           .arg(r.minPlateauS);
+    } else {
+        plateaus = smoothedPlateaus(series, parameters, r);
+    }
+    if (plateaus.empty())
+        return Error{{},
+                     {},
+                     QStringLiteral("no floor found: the log is one long transition (no stretch of %1 s "
+                                    "without a pressure change)")
+                         .arg(r.minPlateauS),
+                     {}};
+    return finish(parameters, std::move(plateaus), std::move(r));
 }
 
 } // namespace waymark

@@ -13,9 +13,15 @@
 
 namespace waymark {
 
-/// How the ΔP threshold that marks transition samples is found.
+/// How the transitions are found.
 enum class ThresholdMethod {
-    /// The default: transitions are kept out of the noise estimate. The sensor's white noise is taken
+    /// The default: change points of a piecewise-constant mean (binary segmentation, penalty from the
+    /// measured white noise), flat pieces as stays, boundaries refined on the raw samples
+    /// (pressure_changepoints.h). Right from 1 Hz phones to 100 Hz robot barometers with the same
+    /// parameters; k is the slope test's, the minimum plateau 8 s.
+    ChangePoint,
+    /// The smoothed detector with a robust threshold: transitions are kept out of the noise estimate. The
+    /// sensor's white noise is taken
     /// from the raw signal's second differences (a constant-rate transition cancels out of them) and
     /// scaled by the smoothing's gain; the samples it marks as transitions, with a margin, are left out
     /// and the median and MAD of ΔP over the rest give the threshold. Plus a minimum plateau length.
@@ -29,7 +35,7 @@ std::optional<ThresholdMethod> thresholdMethodFromString(const QString& text);
 
 /// The parameters of segmentPressure. Every one has a default; unset optionals take the method's default.
 struct SegmentationParameters {
-    ThresholdMethod method = ThresholdMethod::Robust;
+    ThresholdMethod method = ThresholdMethod::ChangePoint;
     /// Smoothing constants of double exponential smoothing, per sample (0 < α, γ ≤ 1). When unset they
     /// follow from the time constants and the log's median sample interval: α = 1 − exp(−Δt/τ), so the
     /// defaults behave alike on 1 Hz and 10 Hz logs.
@@ -37,7 +43,8 @@ struct SegmentationParameters {
     std::optional<double> gamma;
     double levelTimeConstantS = 6.0;
     double trendTimeConstantS = 60.0;
-    /// k in "ΔP > location + k·scale": default 2 for the thesis's rule, 5 for the robust one.
+    /// k in "ΔP > location + k·scale": default 2 for the thesis's rule, 5 for the robust one; for the
+    /// change points, the standard errors a piece's slope must exceed to be motion (default 4).
     std::optional<double> k;
     /// ΔP never counts as a transition below this rate (hPa/s, 0.002 ≈ 1.7 cm/s vertical): keeps a
     /// noise-free log from turning its rounding into transitions.
@@ -47,10 +54,10 @@ struct SegmentationParameters {
     /// Segment means closer than this are one floor visited again (≈ a third of a 3.5 m storey).
     double sameFloorHpa = 0.12;
     /// Floor segments shorter than this are part of the transition around them (a lift stopping on its
-    /// way, an HVAC spike); default 15 s for the robust method, 0 for the thesis's rule.
+    /// way, an HVAC spike); default 8 s for change points, 15 s for the robust method, 0 for the thesis's.
     std::optional<double> minPlateauS;
     /// Seconds left out at each end of a segment when averaging it (the smoothing lags the motion);
-    /// default: the level time constant.
+    /// default: the level time constant (0 for change points: their boundaries are refined).
     std::optional<double> edgeTrimS;
     /// Air temperature for the hypsometric equation; default the log's mean temperature, else 15 °C.
     std::optional<double> temperatureK;
@@ -93,11 +100,11 @@ struct Segmentation {
     double edgeTrimS = 0;
     double temperatureK = 0;
     double sampleIntervalS = 0;
-    std::vector<double> smoothedHpa; ///< S_t
+    std::vector<double> smoothedHpa; ///< S_t (change points: the fitted levels and ramps)
     std::vector<double> deltaHpa;    ///< ΔP_t = |S_t − S_{t−1}|, deltaHpa[0] = 0
-    double noiseLocation = 0;        ///< μ (thesis) or median (robust) of ΔP
-    double noiseScale = 0;           ///< σ (thesis) or 1.4826·MAD (robust) of ΔP
-    double threshold = 0;            ///< hPa per sample
+    double noiseLocation = 0;        ///< μ (thesis) or median (robust) of ΔP; 0 for change points
+    double noiseScale = 0; ///< σ (thesis) or 1.4826·MAD (robust) of ΔP; the raw σ (change points)
+    double threshold = 0;  ///< hPa per sample (change points: the minimum rate per sample)
     std::vector<Transition> transitions;
     std::vector<FloorSegment> segments; ///< in time order
     std::vector<DetectedFloor> floors;  ///< by order, lowest first

@@ -1,7 +1,7 @@
 # Simulators that produce data no licence lets us ship, or fleets nobody has at hand: barometric pressure
 # logs of a robot riding between floors (waymark-pressure-sim), and a fleet of robots speaking VDA 5050
 # over MQTT or the embedded socket link (waymark-sim).
-add_library(waymark_sim STATIC pressure_simulator.cpp)
+add_library(waymark_sim STATIC pressure_simulator.cpp route_run.cpp segmentation_matrix.cpp)
 target_link_libraries(waymark_sim PUBLIC waymark_model)
 waymark_defaults(waymark_sim)
 

@@ -21,7 +21,30 @@ struct Phase {
     bool cabinClosed;
     double rideStart; ///< within [start, end]: when the cabin starts moving
     double rideEnd;
+    bool stairs = false;
+    double storeys = 1; ///< on the stairs: how many storeys (each with a landing)
 };
+
+/// Height on the stairs from `from` to `to` over [t0, t1]: per storey two flights at one speed with a
+/// landing of a sixth of the time between them.
+double stairsHeight(double from, double to, double t0, double t1, double storeys, double t) {
+    if (t <= t0)
+        return from;
+    if (t >= t1)
+        return to;
+    const double perStorey = (t1 - t0) / storeys;
+    const double u = std::fmod(t - t0, perStorey) / perStorey; // 0..1 within a storey
+    const double done = std::floor((t - t0) / perStorey);
+    const double landing = 1.0 / 6.0;
+    double fraction; // of this storey climbed
+    if (u < (1 - landing) / 2)
+        fraction = u / (1 - landing);
+    else if (u < (1 + landing) / 2)
+        fraction = 0.5;
+    else
+        fraction = (u - landing) / (1 - landing);
+    return from + (to - from) * (done + fraction) / storeys;
+}
 
 /// Height along a trapezoidal ride from `from` to `to` taking [t0, t1] with acceleration phases.
 double rideHeight(double from, double to, double t0, double t1, double t) {
@@ -90,11 +113,15 @@ SimulatedRun simulateRun(const Building& building, const std::vector<int>& visit
         if (i + 1 == visits.size())
             break;
         const double to = building.floors[std::size_t(visits[i + 1])].elevationM;
-        const double closeWait = sim.u(4.0, 12.0);
-        const double rideTime = std::abs(to - z) / o.elevatorSpeedMps + 2.0;
-        const double openWait = sim.u(3.0, 8.0);
+        const bool stairs = o.transport == Transport::Stairs;
+        const double storeys = std::abs(visits[i + 1] - visits[i]);
+        const double closeWait = stairs ? sim.u(2.0, 5.0) : sim.u(o.closeWaitS.first, o.closeWaitS.second);
+        const double rideTime = stairs ? storeys * o.stairsSPerStorey * sim.u(0.85, 1.15)
+                                       : std::abs(to - z) / o.elevatorSpeedMps + 2.0;
+        const double openWait = stairs ? sim.u(2.0, 5.0) : sim.u(o.openWaitS.first, o.openWaitS.second);
         const double end = t + closeWait + rideTime + openWait;
-        phases.push_back({t, end, z, to, true, t + closeWait, t + closeWait + rideTime});
+        phases.push_back({t, end, z, to, !stairs, t + closeWait, t + closeWait + rideTime, stairs,
+                          std::max(1.0, storeys)});
         run.rides.emplace_back(t + closeWait, t + closeWait + rideTime);
         t = end;
     }
@@ -110,7 +137,7 @@ SimulatedRun simulateRun(const Building& building, const std::vector<int>& visit
             if (!p.cabinClosed)
                 continue;
             for (double s = p.start + sim.u(0.5, 3.0); s < p.end - 1.0; s += sim.u(2.0, 6.0))
-                spikes.push_back({s, sim.u(0.4, 1.5), sim.u(-0.25, 0.25)});
+                spikes.push_back({s, sim.u(0.4, 1.5), sim.u(-o.hvacSpikeHpa, o.hvacSpikeHpa)});
         }
 
     const double dt = 1.0 / o.rateHz;
@@ -133,6 +160,8 @@ SimulatedRun simulateRun(const Building& building, const std::vector<int>& visit
     const double kick = std::sqrt(1 - decay * decay);
     double indoor = 0.0;
     double indoorRef = 0.0;
+    std::vector<double> truthSum(visits.size(), 0.0), truthCount(visits.size(), 0.0);
+    auto jitter = [&] { return o.timeJitterS > 0 ? o.timeJitterS * sim.normal(sim.rng) : 0.0; };
     std::size_t phase = 0;
     std::size_t spike = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -140,7 +169,9 @@ SimulatedRun simulateRun(const Building& building, const std::vector<int>& visit
         while (phase + 1 < phases.size() && time >= phases[phase].end)
             ++phase;
         const Phase& p = phases[phase];
-        const double z = p.cabinClosed ? rideHeight(p.fromZ, p.toZ, p.rideStart, p.rideEnd, time) : p.fromZ;
+        const double z = p.stairs ? stairsHeight(p.fromZ, p.toZ, p.rideStart, p.rideEnd, p.storeys, time)
+                         : p.cabinClosed ? rideHeight(p.fromZ, p.toZ, p.rideStart, p.rideEnd, time)
+                                         : p.fromZ;
         const double ground = o.groundPressureHpa + driftPerS * time;
         indoor = indoor * decay + kick * o.indoorNoisePa * 0.01 * sim.normal(sim.rng);
         indoorRef = indoorRef * decay + kick * o.indoorNoisePa * 0.01 * sim.normal(sim.rng);
@@ -152,7 +183,13 @@ SimulatedRun simulateRun(const Building& building, const std::vector<int>& visit
             pressure += spikes[s].amplitudeHpa * std::exp(-0.5 * x * x);
         }
         pressure += o.sensorNoisePa * 0.01 * sim.normal(sim.rng);
-        run.log.timeS.push_back(time);
+        if (o.quantisationHpa > 0)
+            pressure = std::round(pressure / o.quantisationHpa) * o.quantisationHpa;
+        if (phase % 2 == 0) { // a stay
+            truthSum[phase / 2] += barometry::pressureAbove(ground, z, temperatureK);
+            ++truthCount[phase / 2];
+        }
+        run.log.timeS.push_back(i == 0 ? 0.0 : std::max(run.log.timeS.back(), time + jitter()));
         run.log.pressureHpa.push_back(pressure);
         if (o.logTemperature)
             run.log.temperatureC.push_back(o.temperatureC + 0.1 * sim.normal(sim.rng));
@@ -161,7 +198,46 @@ SimulatedRun simulateRun(const Building& building, const std::vector<int>& visit
             barometry::pressureAbove(ground, o.referenceElevationM, temperatureK) + indoorRef +
             o.sensorNoisePa * 0.01 * sim.normal(sim.rng));
     }
+    for (std::size_t v = 0; v < visits.size(); ++v)
+        run.stayPressureHpa.push_back(truthSum[v] / std::max(1.0, truthCount[v]));
     return run;
+}
+
+PressureSimOptions phoneOptions(std::uint64_t seed) {
+    PressureSimOptions o;
+    o.seed = seed;
+    o.rateHz = 1.0;
+    o.sensorNoisePa = 1.5;
+    o.quantisationHpa = 0.01;
+    o.timeJitterS = 0.02;
+    o.driftHpaPerDay = 1.0;
+    o.closeWaitS = {2.0, 4.0};
+    o.openWaitS = {1.0, 3.0};
+    o.hvacSpikeHpa = 0.06;
+    return o;
+}
+
+Building evenBuilding(int floors, double storeyHpa) {
+    Building b;
+    // Height per hPa at 21 °C near 1013 hPa (hypsometric equation).
+    const double storeyM = barometry::heightAboveM(1013.25, 1013.25 - storeyHpa, 294.15);
+    for (int f = 0; f < floors; ++f)
+        b.floors.push_back({QString::number(f), f * storeyM});
+    return b;
+}
+
+SimulatedRun simulateClimb(const Building& building, double minStayS, double maxStayS,
+                           const PressureSimOptions& o) {
+    Simulator sim(o);
+    std::vector<int> visits;
+    std::vector<double> stays;
+    for (int f = 0; f < int(building.floors.size()); ++f) {
+        visits.push_back(f);
+        stays.push_back(sim.u(minStayS, maxStayS));
+    }
+    PressureSimOptions seeded = o;
+    seeded.seed = o.seed + 7777;
+    return simulateRun(building, visits, stays, seeded);
 }
 
 SimulatedRun simulateSteinmanHall(const PressureSimOptions& o) {

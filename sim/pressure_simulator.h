@@ -26,6 +26,12 @@ Building steinmanHall();
 /// Index into steinmanHall().floors of the floor the thesis calls `number` (1..6).
 int steinmanFloorIndex(int number);
 
+/// How the robot (or the person with the phone) changes floors.
+enum class Transport {
+    Elevator, ///< doors close, a trapezoidal ride, doors open; HVAC spikes while the cabin is closed
+    Stairs,   ///< two flights per storey with a landing between them: a slow transition
+};
+
 struct PressureSimOptions {
     std::uint64_t seed = 1;
     double rateHz = 1.0;
@@ -33,6 +39,13 @@ struct PressureSimOptions {
     double indoorNoisePa = 0.5;  ///< slow indoor pressure wander (HVAC, doors): σ of an OU process
     double driftHpaPerDay = 1.0; ///< weather; its sign is drawn from the seed
     bool hvacSpikes = true;      ///< pressure spikes in the closed elevator cabin
+    double hvacSpikeHpa = 0.25;  ///< their largest amplitude (0.25: the thesis's cabin; phones see less)
+    double quantisationHpa = 0;  ///< the barometer rounds its output to this step (0: no rounding)
+    double timeJitterS = 0;      ///< σ of the timestamps' jitter (phones deliver samples unevenly)
+    Transport transport = Transport::Elevator;
+    double stairsSPerStorey = 25.0;              ///< climbing time per storey on the stairs
+    std::pair<double, double> closeWaitS{4, 12}; ///< doors closing before the cabin moves
+    std::pair<double, double> openWaitS{3, 8};   ///< after it stops, until the robot is out
     double groundPressureHpa = 1013.25;
     double temperatureC = 21.0;        ///< the building's air
     bool logTemperature = true;        ///< write a temperature column
@@ -47,7 +60,8 @@ struct SimulatedRun {
     Building building;
     std::vector<int> visits;                      ///< floor indices in visit order
     std::vector<std::pair<double, double>> stays; ///< [start, end] s of each visit
-    std::vector<std::pair<double, double>> rides; ///< [start, end] s of the cabin moving
+    std::vector<std::pair<double, double>> rides; ///< [start, end] s of the cabin (or the climber) moving
+    std::vector<double> stayPressureHpa;          ///< each visit's mean true pressure (no noise, no wander)
 };
 
 /// A robot exploring `visits` (floor indices, consecutive ones different) for the given stay durations
@@ -58,6 +72,17 @@ SimulatedRun simulateRun(const Building& building, const std::vector<int>& visit
 
 /// The thesis's run: floors 5, 6, 4, 3, 2, 1 in 46.4 minutes, stays drawn from the seed.
 SimulatedRun simulateSteinmanHall(const PressureSimOptions& options);
+
+/// A phone barometer as the apps log it: 1 Hz, 1.5 Pa noise, rounded to 0.01 hPa, uneven timestamps,
+/// 1 hPa/day weather, cabin doors of 2–4 s and 1–3 s around rides of about 5 s.
+PressureSimOptions phoneOptions(std::uint64_t seed = 1);
+
+/// Floors `storeyHpa` apart (at 21 °C), ground floor first.
+Building evenBuilding(int floors, double storeyHpa);
+
+/// Up through every floor of `building`, stays drawn from [minStayS, maxStayS].
+SimulatedRun simulateClimb(const Building& building, double minStayS, double maxStayS,
+                           const PressureSimOptions& options);
 
 /// A robot staying on one floor for `durationS`.
 SimulatedRun simulateSingleFloor(double durationS, const PressureSimOptions& options);

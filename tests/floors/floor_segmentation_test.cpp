@@ -84,6 +84,7 @@ TEST(FloorSegmentation, SteinmanHallAcrossSeeds) {
     const sim::Building building = sim::steinmanHall();
     const std::vector<int> expectedOrders{4, 5, 3, 2, 1, 0}; // of floors 5, 6, 4, 3, 2, 1
     double worst = 0;
+    double worstBoundary = 0;
     for (std::uint64_t seed = 1; seed <= 40; ++seed) {
         sim::PressureSimOptions o;
         o.seed = seed;
@@ -103,16 +104,24 @@ TEST(FloorSegmentation, SteinmanHallAcrossSeeds) {
                 EXPECT_NEAR(got, truth, 0.5) << "seed " << seed << " floor " << i;
                 worst = std::max(worst, std::abs(got - truth));
             }
-            // Every true ride lies inside a detected transition (HVAC spikes included).
-            for (const auto& [start, end] : run.rides) {
-                bool inside = false;
-                for (const Transition& t : s.transitions)
-                    inside |= t.startS <= (start + end) / 2 && t.endS >= (start + end) / 2;
-                EXPECT_TRUE(inside) << "seed " << seed << " ride at " << start;
+            // Each true ride is a detected transition that overlaps it. Its ends are only within 12 s here:
+            // this cabin's HVAC spikes reach ±0.25 hPa (two metres' worth) and pile up while the doors
+            // are closed, so the rest of the ride is hidden in them (the phone-like logs of the
+            // segmentation matrix, with spikes of a few Pa, are held to 2 s).
+            ASSERT_EQ(s.transitions.size(), run.rides.size());
+            for (std::size_t i = 0; i < run.rides.size(); ++i) {
+                EXPECT_LT(s.transitions[i].startS, run.rides[i].second) << "seed " << seed;
+                EXPECT_GT(s.transitions[i].endS, run.rides[i].first) << "seed " << seed;
+                EXPECT_NEAR(s.transitions[i].startS, run.rides[i].first, 12.0) << "seed " << seed;
+                EXPECT_NEAR(s.transitions[i].endS, run.rides[i].second, 12.0) << "seed " << seed;
+                worstBoundary =
+                    std::max({worstBoundary, std::abs(s.transitions[i].startS - run.rides[i].first),
+                              std::abs(s.transitions[i].endS - run.rides[i].second)});
             }
         }
     }
     RecordProperty("worst_elevation_error_m", std::to_string(worst));
+    RecordProperty("worst_boundary_error_s", std::to_string(worstBoundary));
 }
 
 TEST(FloorSegmentation, TheThesisRuleMostlyWorksOnTheLongElevatorLog) {
@@ -173,7 +182,8 @@ TEST(FloorSegmentation, ASingleFloorLogHasOneFloorAndNoTransition) {
         sim::PressureSimOptions o;
         o.seed = seed;
         const auto run = sim::simulateSingleFloor(900, o);
-        for (ThresholdMethod method : {ThresholdMethod::Robust, ThresholdMethod::Thesis}) {
+        for (ThresholdMethod method :
+             {ThresholdMethod::ChangePoint, ThresholdMethod::Robust, ThresholdMethod::Thesis}) {
             SegmentationParameters p;
             p.method = method;
             auto r = segmentPressure(run.log, p);
@@ -191,7 +201,8 @@ TEST(FloorSegmentation, ALogOfOnlyNoiseIsOneFloor) {
         o.seed = seed;
         o.sensorNoisePa = 2.0;
         const PressureSeries log = sim::simulateNoiseOnly(1800, o);
-        for (ThresholdMethod method : {ThresholdMethod::Robust, ThresholdMethod::Thesis}) {
+        for (ThresholdMethod method :
+             {ThresholdMethod::ChangePoint, ThresholdMethod::Robust, ThresholdMethod::Thesis}) {
             SegmentationParameters p;
             p.method = method;
             auto r = segmentPressure(log, p);
@@ -224,9 +235,16 @@ TEST(FloorSegmentation, SlowStairsDefeatTheThesisRuleButNotTheRobustDefault) {
         thesis.method = ThresholdMethod::Thesis;
         auto t = segmentPressure(log, thesis);
         ASSERT_TRUE(t);
-        auto robust = segmentPressure(log);
+        SegmentationParameters robustParameters;
+        robustParameters.method = ThresholdMethod::Robust;
+        auto robust = segmentPressure(log, robustParameters);
         ASSERT_TRUE(robust);
         EXPECT_EQ(robust.value().floors.size(), 5u) << "seed " << seed;
+        auto byDefault = segmentPressure(log);
+        ASSERT_TRUE(byDefault);
+        EXPECT_EQ(byDefault.value().floors.size(), 5u) << "seed " << seed;
+        for (const DetectedFloor& f : byDefault.value().floors)
+            EXPECT_NEAR(f.elevationM, 3.5 * f.order, 0.3) << "seed " << seed;
         EXPECT_EQ(robust.value().transitions.size(), 4u) << "seed " << seed;
         for (const DetectedFloor& f : robust.value().floors)
             EXPECT_NEAR(f.elevationM, 3.5 * f.order, 0.3) << "seed " << seed;
@@ -238,9 +256,10 @@ TEST(FloorSegmentation, SlowStairsDefeatTheThesisRuleButNotTheRobustDefault) {
     }
 }
 
-TEST(FloorSegmentation, ShortStopsAreNotFloorsByDefault) {
-    // A lift that stops 12 s at a floor on its way: with the thesis's rule (no minimum plateau) it is a
-    // floor of its own; the robust default's minimum plateau of 15 s folds it into the transition.
+TEST(FloorSegmentation, ShortStopsAreFloorsUnlessTheMinimumPlateauIsLonger) {
+    // A lift that stops 12 s at a floor on its way: by pressure that is a stay like any other (the
+    // change points' minimum plateau is 8 s) and the thesis's rule sees it too; a minimum plateau of
+    // 15 s (the robust smoothed detector's default) folds it into the transition.
     const PressureSeries log = [] {
         std::mt19937 rng(3);
         std::normal_distribution<double> noise(0.0, 0.01);
@@ -265,9 +284,19 @@ TEST(FloorSegmentation, ShortStopsAreNotFloorsByDefault) {
         stay(14, 300);
         return s;
     }();
-    auto robust = segmentPressure(log);
+    SegmentationParameters robustParameters;
+    robustParameters.method = ThresholdMethod::Robust;
+    auto robust = segmentPressure(log, robustParameters);
     ASSERT_TRUE(robust);
     EXPECT_EQ(robust.value().floors.size(), 2u);
+    auto byDefault = segmentPressure(log);
+    ASSERT_TRUE(byDefault);
+    EXPECT_EQ(byDefault.value().floors.size(), 3u);
+    SegmentationParameters longer;
+    longer.minPlateauS = 15;
+    auto folded = segmentPressure(log, longer);
+    ASSERT_TRUE(folded);
+    EXPECT_EQ(folded.value().floors.size(), 2u);
     SegmentationParameters thesis;
     thesis.method = ThresholdMethod::Thesis;
     thesis.mergeGapS = 2;
@@ -356,6 +385,7 @@ TEST(FloorSegmentation, ParametersAreOverridableAndChecked) {
     sim::PressureSimOptions o;
     const auto run = sim::simulateSingleFloor(120, o);
     SegmentationParameters p;
+    p.method = ThresholdMethod::Robust;
     p.alpha = 0.3;
     p.gamma = 0.1;
     p.k = 7;

@@ -197,3 +197,110 @@ TEST(PressureLog, WritesAndReadsBackEveryFormat) {
     }
     EXPECT_TRUE(readPressureLog(dir.filePath(QStringLiteral("missing.csv"))).error().ioFailure);
 }
+
+TEST(PressureLog, TakesSecondsElapsedWhenASpreadsheetRoundedTheClock) {
+    // A Sensor Logger Barometer.csv saved again by a spreadsheet: `time` (ns since 1970) became
+    // 1.68164E+18 on every row; `seconds_elapsed` kept its precision.
+    QByteArray text = "time,seconds_elapsed,relativeAltitude,pressure\n";
+    for (int i = 0; i < 40; ++i)
+        text += "1.68164E+18," + QByteArray::number(0.0937 + i * 1.0012, 'f', 4) + ",0," +
+                QByteArray::number(1009.0886 - (i >= 20 ? 0.31 : 0.0), 'f', 4) + "\n";
+    auto log = parsePressureLog(std::string_view(text.constData(), std::size_t(text.size())),
+                                QStringLiteral("Barometer.csv"));
+    ASSERT_TRUE(log) << log.error().toString().toStdString();
+    const PressureLog& l = log.value();
+    EXPECT_EQ(l.timeColumn, QStringLiteral("seconds_elapsed"));
+    EXPECT_EQ(l.timeFormat, QStringLiteral("seconds"));
+    ASSERT_EQ(l.series.size(), 40u);
+    EXPECT_NEAR(l.series.timeS[39], 39 * 1.0012, 1e-9);
+    EXPECT_FALSE(l.series.startEpochS); // the rounded clock is no clock
+    const QString notes = l.notes.join(QLatin1Char('\n'));
+    EXPECT_TRUE(notes.contains(QStringLiteral("“time” holds the same value on all 40 rows")))
+        << notes.toStdString();
+    EXPECT_TRUE(notes.contains(QStringLiteral("using “seconds_elapsed” instead"))) << notes.toStdString();
+}
+
+TEST(PressureLog, AClockRoundedSoThatMostRowsShareAValueIsNotUsedEither) {
+    // Rounded to 6 significant digits, 10 s apart at most: most rows repeat the previous one.
+    QByteArray text = "time,seconds_elapsed,pressure\n";
+    for (int i = 0; i < 30; ++i)
+        text += (i < 25 ? "1.68164E+18," : "1.68165E+18,") + QByteArray::number(i) + ",1009.1\n";
+    auto log = parsePressureLog(std::string_view(text.constData(), std::size_t(text.size())),
+                                QStringLiteral("Barometer.csv"));
+    ASSERT_TRUE(log) << log.error().toString().toStdString();
+    EXPECT_EQ(log.value().timeColumn, QStringLiteral("seconds_elapsed"));
+    EXPECT_TRUE(
+        log.value().notes.join(QLatin1Char(' ')).contains(QStringLiteral("repeats its value on 28 of 30")))
+        << log.value().notes.join(QLatin1Char('\n')).toStdString();
+}
+
+TEST(PressureLog, RefusesConstantTimesWithoutAnotherTimeColumn) {
+    auto log =
+        parse("# exported\ntime,pressure\n1.68164E+18,1013.1\n1.68164E+18,1013.2\n1.68164E+18,1013.1\n");
+    ASSERT_FALSE(log);
+    EXPECT_EQ(log.error().location, QStringLiteral("line 3"));
+    EXPECT_TRUE(log.error().message.contains(QStringLiteral("holds the same value on all 3 rows")))
+        << log.error().toString().toStdString();
+    EXPECT_TRUE(log.error().message.contains(QStringLiteral("full precision")));
+}
+
+TEST(PressureLog, ReadsRos2TopicEchoCsvOfFluidPressure) {
+    // `ros2 topic echo --csv /baro sensor_msgs/msg/FluidPressure`: no header; sec, nanosec, frame_id,
+    // fluid_pressure (Pa), variance.
+    auto log = parse("1772438400,5000000,baro_link,101325.0,0.0\n"
+                     "1772438400,105000000,baro_link,101324.5,0.0\n"
+                     "1772438400,205000000,baro_link,101324.75,0.0\n");
+    ASSERT_TRUE(log) << log.error().toString().toStdString();
+    const PressureLog& l = log.value();
+    EXPECT_EQ(l.pressureUnit, QStringLiteral("Pa"));
+    EXPECT_EQ(l.pressureColumn, QStringLiteral("fluid_pressure"));
+    ASSERT_EQ(l.series.size(), 3u);
+    EXPECT_DOUBLE_EQ(l.series.pressureHpa[1], 1013.245);
+    EXPECT_NEAR(l.series.timeS[2], 0.2, 1e-6);
+    ASSERT_TRUE(l.series.startEpochS);
+    EXPECT_NEAR(*l.series.startEpochS, 1772438400.005, 1e-6);
+    // Another headerless file is refused with its line.
+    auto other = parse("1,1013\n2,1013\n");
+    ASSERT_FALSE(other);
+    EXPECT_EQ(other.error().location, QStringLiteral("line 1"));
+    EXPECT_TRUE(other.error().message.contains(QStringLiteral("no header line")));
+}
+
+TEST(PressureLog, ReadsRos1RostopicEchoPlotFormat) {
+    // `rostopic echo -p /baro`: %time in ns, the message's fields prefixed with "field.".
+    auto log = parse("%time,field.header.seq,field.header.stamp,field.header.frame_id,field.fluid_pressure,"
+                     "field.variance\n"
+                     "1772438400000000000,1,1772438400000000000,baro,101325.0,0.0\n"
+                     "1772438400100000000,2,1772438400100000000,baro,101320.0,0.0\n");
+    ASSERT_TRUE(log) << log.error().toString().toStdString();
+    EXPECT_EQ(log.value().timeColumn, QStringLiteral("%time"));
+    EXPECT_NEAR(log.value().series.timeS[1], 0.1, 1e-6);
+    EXPECT_DOUBLE_EQ(log.value().series.pressureHpa[1], 1013.2);
+}
+
+TEST(PressureLog, ReadsAnIosSensorLogExport) {
+    // SensorLog (iOS): local time with its zone, a GPS clock repeating between fixes, the altimeter in kPa.
+    auto log = parse("loggingTime(txt),loggingSample(N),locationTimestamp_since1970(s),"
+                     "altimeterTimestamp_sinceReboot(s),altimeterReset(bool),altimeterRelativeAltitude(m),"
+                     "altimeterPressure(kPa)\n"
+                     "2026-03-02 09:00:00.000 +0100,0,1772438399.5,5123.25,0,0.0,101.32510\n"
+                     "2026-03-02 09:00:01.000 +0100,1,1772438399.5,5124.25,0,0.1,101.32400\n"
+                     "2026-03-02 09:00:02.000 +0100,2,1772438401.5,5125.25,0,0.2,101.32300\n");
+    ASSERT_TRUE(log) << log.error().toString().toStdString();
+    const PressureLog& l = log.value();
+    EXPECT_EQ(l.timeColumn, QStringLiteral("loggingTime(txt)"));
+    EXPECT_EQ(l.pressureColumn, QStringLiteral("altimeterPressure(kPa)"));
+    EXPECT_EQ(l.pressureUnit, QStringLiteral("kPa"));
+    ASSERT_TRUE(l.series.startEpochS);
+    EXPECT_DOUBLE_EQ(*l.series.startEpochS, 1772438400.0);
+    EXPECT_DOUBLE_EQ(l.series.timeS[2], 2.0);
+    EXPECT_NEAR(l.series.pressureHpa[2], 1013.23, 1e-9);
+}
+
+TEST(PressureLog, RefusesMixedUnitsWithTheLine) {
+    auto log = parse("time,pressure\n0,1013.2\n1,1013.1\n2,101310\n3,1013.0\n");
+    ASSERT_FALSE(log);
+    EXPECT_EQ(log.error().location, QStringLiteral("line 4"));
+    EXPECT_TRUE(log.error().message.contains(QStringLiteral("mixed units")))
+        << log.error().toString().toStdString();
+}
