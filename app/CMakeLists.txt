@@ -5,6 +5,7 @@ add_library(waymark_cli STATIC
     cli/doorplates_command.cpp
     cli/export_command.cpp
     cli/floors_command.cpp
+    cli/pressure_map_command.cpp
     cli/map_info_command.cpp
     cli/monitor_command.cpp
     cli/markers_command.cpp

@@ -1,5 +1,5 @@
 // Segmentation of one week of 10 Hz barometer samples (6,048,000 rows) from CSV, parsing included.
-// Issue #6 goal: < 2 s.
+// Issue #6 goal: < 2 s; issue #12 (change points, boundaries refined): < 1 s.
 #include "io/pressure_log.h"
 #include "model/floor_segmentation.h"
 #include "model/pressure_drift.h"

@@ -153,6 +153,14 @@ QString toString(ThresholdMethod method) {
     return {};
 }
 
+double defaultK(ThresholdMethod method) {
+    return method == ThresholdMethod::ChangePoint ? 4.0 : method == ThresholdMethod::Robust ? 5.0 : 2.0;
+}
+
+double defaultMinPlateauS(ThresholdMethod method) {
+    return method == ThresholdMethod::ChangePoint ? 8.0 : method == ThresholdMethod::Robust ? 15.0 : 0.0;
+}
+
 std::optional<ThresholdMethod> thresholdMethodFromString(const QString& text) {
     if (text == QLatin1String("changepoint"))
         return ThresholdMethod::ChangePoint;
@@ -385,7 +393,6 @@ Result<Segmentation> segmentPressure(const PressureSeries& series, const Segment
 
     Segmentation r;
     r.parameters = parameters;
-    const bool robust = parameters.method == ThresholdMethod::Robust;
     const bool changePoint = parameters.method == ThresholdMethod::ChangePoint;
     r.sampleIntervalS = medianSampleIntervalS(series);
     if (r.sampleIntervalS <= 0)
@@ -398,8 +405,8 @@ Result<Segmentation> segmentPressure(const PressureSeries& series, const Segment
     if (!(r.alpha > 0 && r.alpha <= 1) || !(r.gamma > 0 && r.gamma <= 1))
         return parameterError(
             QStringLiteral("alpha and gamma must lie in (0, 1] (got %1 and %2)").arg(r.alpha).arg(r.gamma));
-    r.k = parameters.k.value_or(changePoint ? 4.0 : robust ? 5.0 : 2.0);
-    r.minPlateauS = parameters.minPlateauS.value_or(changePoint ? 8.0 : robust ? 15.0 : 0.0);
+    r.k = parameters.k.value_or(defaultK(parameters.method));
+    r.minPlateauS = parameters.minPlateauS.value_or(defaultMinPlateauS(parameters.method));
     r.edgeTrimS = parameters.edgeTrimS.value_or(changePoint ? 0.0 : parameters.levelTimeConstantS);
     if (!(r.k > 0) || parameters.mergeGapS < 0 || parameters.sameFloorHpa < 0 || r.minPlateauS < 0 ||
         r.edgeTrimS < 0 || parameters.minRateHpaPerS < 0)

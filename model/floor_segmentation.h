@@ -32,6 +32,9 @@ enum class ThresholdMethod {
 
 QString toString(ThresholdMethod method);
 std::optional<ThresholdMethod> thresholdMethodFromString(const QString& text);
+/// A method's k and minimum plateau when SegmentationParameters leaves them unset.
+double defaultK(ThresholdMethod method);
+double defaultMinPlateauS(ThresholdMethod method);
 
 /// The parameters of segmentPressure. Every one has a default; unset optionals take the method's default.
 struct SegmentationParameters {

@@ -20,6 +20,8 @@ const std::vector<Command>& commands() {
         {"markers", "Write verified ArUco ceiling markers for switching nodes to a PDF", runMarkers},
         {"tag", "Write one verified Data Matrix or QR code at exact size (PNG, SVG, PDF)", runTag},
         {"floors", "Floors, their order and elevations from a barometric pressure log", runFloors},
+        {"pressure-map", "Pressure or temperature along a robot's path as a map layer; elevator candidates",
+         runPressureMap},
         {"render-stack", "Render the floor stack of a project to a PNG (VTK, offscreen)", runRenderStack},
         {"route", "Plan the fastest route between two POIs at a departure time", runRoute},
         {"topology", "Write the global topology as JSON, GraphViz DOT or Nav2 route-graph GeoJSON",

@@ -13,6 +13,7 @@ int runDoorplates(const QStringList& args);
 int runMarkers(const QStringList& args);
 int runTag(const QStringList& args);
 int runFloors(const QStringList& args);
+int runPressureMap(const QStringList& args);
 int runRenderStack(const QStringList& args);
 int runRoute(const QStringList& args);
 int runTopology(const QStringList& args);

@@ -53,13 +53,15 @@ int runFloors(const QStringList& args) {
         QStringLiteral("ref.csv"));
     const QCommandLineOption method(
         QStringLiteral("method"),
-        QStringLiteral("robust (median/MAD noise, minimum plateau; the default) or "
-                       "thesis (one global mean + k·σ)."),
-        QStringLiteral("name"), QStringLiteral("robust"));
+        QStringLiteral("changepoint (change points of the mean, boundaries refined on the raw "
+                       "samples; the default), robust (smoothed ΔP, median/MAD noise, minimum "
+                       "plateau) or thesis (smoothed ΔP over one global mean + k·σ)."),
+        QStringLiteral("name"), QStringLiteral("changepoint"));
     const QCommandLineOption alpha(QStringLiteral("alpha"),
-                                   QStringLiteral("Smoothing constant α per sample."), QStringLiteral("a"));
+                                   QStringLiteral("Smoothing constant α per sample (robust, thesis)."),
+                                   QStringLiteral("a"));
     const QCommandLineOption gamma(QStringLiteral("gamma"),
-                                   QStringLiteral("Trend smoothing constant γ per sample."),
+                                   QStringLiteral("Trend smoothing constant γ per sample (robust, thesis)."),
                                    QStringLiteral("g"));
     const QCommandLineOption k(QStringLiteral("k"), QStringLiteral("k in the threshold location + k·scale."),
                                QStringLiteral("k"));
@@ -92,7 +94,8 @@ int runFloors(const QStringList& args) {
     SegmentationParameters params;
     const auto m = thresholdMethodFromString(parser.value(method));
     if (!m) {
-        err() << "waymark floors: unknown method '" << parser.value(method) << "' (robust, thesis)\n";
+        err() << "waymark floors: unknown method '" << parser.value(method)
+              << "' (changepoint, robust, thesis)\n";
         return UsageOrIo;
     }
     params.method = *m;
@@ -208,11 +211,15 @@ int runFloors(const QStringList& args) {
         out() << "reference:   " << QFileInfo(parser.value(reference)).absoluteFilePath() << " (baseline "
               << QString::number(drift->baselineHpa, 'f', 2) << " hPa, "
               << (drift->alignedByClock ? "aligned by clock" : "aligned by start") << ")\n";
-    out() << "method:      " << toString(s.parameters.method) << ", threshold "
-          << QString::number(s.threshold * 100, 'f', 3) << " Pa per sample (α "
-          << QString::number(s.alpha, 'f', 3) << ", γ " << QString::number(s.gamma, 'f', 3) << ", k " << s.k
-          << ")\n"
-          << "transitions: " << s.transitions.size() << '\n';
+    if (s.parameters.method == ThresholdMethod::ChangePoint)
+        out() << "method:      changepoint, noise σ " << QString::number(s.noiseScale * 100, 'f', 2)
+              << " Pa per sample, k " << s.k << ", minimum plateau " << s.minPlateauS << " s\n";
+    else
+        out() << "method:      " << toString(s.parameters.method) << ", threshold "
+              << QString::number(s.threshold * 100, 'f', 3) << " Pa per sample (α "
+              << QString::number(s.alpha, 'f', 3) << ", γ " << QString::number(s.gamma, 'f', 3) << ", k "
+              << s.k << ")\n";
+    out() << "transitions: " << s.transitions.size() << '\n';
     for (const Transition& t : s.transitions)
         out() << "  " << QString::number(t.startS, 'f', 1).rightJustified(9) << " s – "
               << QString::number(t.endS, 'f', 1).rightJustified(9) << " s   (" << clock(t.startS) << " – "

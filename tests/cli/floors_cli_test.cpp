@@ -2,6 +2,7 @@
 // renders the demo with no display, the way CI users run them.
 #include "support/test_files.h"
 
+#include <QFileInfo>
 #include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -173,6 +174,81 @@ TEST(FloorsCli, BadLogsAndUsage) {
     const ProcessResult help = runWaymark({QStringLiteral("--help")});
     EXPECT_TRUE(help.out.contains(QStringLiteral("floors")));
     EXPECT_TRUE(help.out.contains(QStringLiteral("render-stack")));
+}
+
+TEST(FloorsCli, ASpreadsheetRoundedPhoneLogWithTheDefaults) {
+    // The log: a phone carried up six floors (1 Hz, stays of 20–40 s), exported by Sensor Logger
+    // and saved again by a spreadsheet that rounded `time` to 1.68164E+18 on every row.
+    QTemporaryDir dir;
+    const QString exported = simulate(dir, QStringLiteral("Barometer.csv"),
+                                      {QStringLiteral("--scenario"), QStringLiteral("phone"),
+                                       QStringLiteral("--format"), QStringLiteral("sensor-logger")});
+    QList<QByteArray> lines = test::readFile(exported).split('\n');
+    for (int i = 1; i < lines.size(); ++i)
+        if (!lines[i].isEmpty())
+            lines[i] = "1.68164E+18" + lines[i].mid(lines[i].indexOf(','));
+    const QString rounded = dir.filePath(QStringLiteral("Barometer-rounded.csv"));
+    test::writeFile(rounded, lines.join('\n'));
+    const ProcessResult r = runWaymark({QStringLiteral("floors"), rounded, QStringLiteral("--json")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("using “seconds_elapsed” instead"))) << r.err.toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    EXPECT_EQ(o.value(QStringLiteral("method")).toString(), QStringLiteral("changepoint"));
+    EXPECT_EQ(o.value(QStringLiteral("floors")).toArray().size(), 6);
+    EXPECT_EQ(o.value(QStringLiteral("transitions")).toArray().size(), 5);
+}
+
+TEST(PressureMapCli, TheDemoRouteRunAsATemperatureMapWithItsElevator) {
+    // The simulator drives the demo's entrance map and writes its path beside the log; pressure-map
+    // draws the temperature along it and finds the elevator where it rode.
+    QTemporaryDir dir;
+    const QString project = test::sourcePath(QStringLiteral("resources/demo/bispebjerg.waymark"));
+    const QString path = dir.filePath(QStringLiteral("trajectory.txt"));
+    const QString log =
+        simulate(dir, QStringLiteral("route.csv"),
+                 {QStringLiteral("--scenario"), QStringLiteral("route"), QStringLiteral("--project"), project,
+                  QStringLiteral("--map"), QStringLiteral("entrance"), QStringLiteral("--trajectory"), path,
+                  QStringLiteral("--format"), QStringLiteral("sensor-logger")});
+    ASSERT_TRUE(QFileInfo::exists(path));
+    const QString png = dir.filePath(QStringLiteral("temperature.png"));
+    const ProcessResult r = runWaymark(
+        {QStringLiteral("pressure-map"), project, QStringLiteral("--map"), QStringLiteral("entrance"),
+         QStringLiteral("--log"), log, QStringLiteral("--trajectory"), path, QStringLiteral("--quantity"),
+         QStringLiteral("pressure"), QStringLiteral("--out"), png, QStringLiteral("--json")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    EXPECT_TRUE(o.value(QStringLiteral("aligned_by_clock")).toBool());
+    EXPECT_EQ(o.value(QStringLiteral("floors")).toInt(), 2);
+    const QJsonObject grid = o.value(QStringLiteral("grid")).toObject();
+    EXPECT_GT(grid.value(QStringLiteral("cells_with_value")).toInt(), 100);
+    EXPECT_GT(grid.value(QStringLiteral("max")).toDouble(), grid.value(QStringLiteral("min")).toDouble());
+    const QJsonArray candidates = o.value(QStringLiteral("elevator_candidates")).toArray();
+    ASSERT_EQ(candidates.size(), 1);
+    const QJsonObject c = candidates.at(0).toObject();
+    // sn-11, Elevator A's node on the entrance map.
+    EXPECT_NEAR(c.value(QStringLiteral("x")).toDouble(), 17.519, 0.3);
+    EXPECT_NEAR(c.value(QStringLiteral("y")).toDouble(), 7.456, 0.3);
+    const QJsonArray rides = c.value(QStringLiteral("rides")).toArray();
+    ASSERT_EQ(rides.size(), 2);
+    EXPECT_EQ(rides.at(0).toObject().value(QStringLiteral("to_floor")).toInt(), 1);
+    const QImage image(png);
+    ASSERT_FALSE(image.isNull());
+    EXPECT_GT(image.width(), 400);
+
+    // Bad input: a trajectory line that is not 8 numbers, a map that does not exist.
+    test::writeFile(dir.filePath(QStringLiteral("bad.txt")),
+                    "# t x y z qx qy qz qw\n0 1 2 3 0 0 0 1\n1 1 2\n");
+    const ProcessResult bad =
+        runWaymark({QStringLiteral("pressure-map"), project, QStringLiteral("--map"),
+                    QStringLiteral("entrance"), QStringLiteral("--log"), log, QStringLiteral("--trajectory"),
+                    dir.filePath(QStringLiteral("bad.txt")), QStringLiteral("--out"), png});
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_TRUE(bad.err.contains(QStringLiteral("bad.txt: line 3"))) << bad.err.toStdString();
+    EXPECT_EQ(runWaymark({QStringLiteral("pressure-map"), project, QStringLiteral("--map"),
+                          QStringLiteral("nowhere"), QStringLiteral("--log"), log,
+                          QStringLiteral("--trajectory"), path, QStringLiteral("--out"), png})
+                  .exitCode,
+              2);
 }
 
 TEST(RenderStackCli, RendersTheDemoWithNoDisplay) {

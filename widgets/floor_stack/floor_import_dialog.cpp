@@ -60,6 +60,7 @@ FloorImportDialog::FloorImportDialog(Document* document, QWidget* parent)
 
     auto* params = new QHBoxLayout;
     m_method = new QComboBox(this);
+    m_method->addItem(tr("Change points (refined boundaries)"), QStringLiteral("changepoint"));
     m_method->addItem(tr("Robust (median/MAD, minimum plateau)"), QStringLiteral("robust"));
     m_method->addItem(tr("Thesis (global μ + kσ)"), QStringLiteral("thesis"));
     params->addWidget(m_method);
@@ -118,8 +119,8 @@ FloorImportDialog::FloorImportDialog(Document* document, QWidget* parent)
         // A method brings its own k and minimum plateau.
         const ThresholdMethod method = *thresholdMethodFromString(m_method->currentData().toString());
         const QSignalBlocker b1(m_k), b2(m_minPlateau);
-        m_k->setValue(method == ThresholdMethod::Robust ? 5.0 : 2.0);
-        m_minPlateau->setValue(method == ThresholdMethod::Robust ? 15.0 : 0.0);
+        m_k->setValue(defaultK(method));
+        m_minPlateau->setValue(defaultMinPlateauS(method));
         reanalyse();
     });
     for (QDoubleSpinBox* s : {m_k, m_sameFloor, m_minPlateau})
@@ -128,12 +129,11 @@ FloorImportDialog::FloorImportDialog(Document* document, QWidget* parent)
 
 void FloorImportDialog::setParameters(const SegmentationParameters& parameters) {
     m_parameters = parameters;
-    const bool robust = parameters.method == ThresholdMethod::Robust;
     const QSignalBlocker b0(m_method), b1(m_k), b2(m_sameFloor), b3(m_minPlateau);
-    m_method->setCurrentIndex(robust ? 0 : 1);
-    m_k->setValue(parameters.k.value_or(robust ? 5.0 : 2.0));
+    m_method->setCurrentIndex(m_method->findData(toString(parameters.method)));
+    m_k->setValue(parameters.k.value_or(defaultK(parameters.method)));
     m_sameFloor->setValue(parameters.sameFloorHpa);
-    m_minPlateau->setValue(parameters.minPlateauS.value_or(robust ? 15.0 : 0.0));
+    m_minPlateau->setValue(parameters.minPlateauS.value_or(defaultMinPlateauS(parameters.method)));
     analyse();
 }
 
