@@ -11,7 +11,7 @@
 
 namespace waymark {
 
-Result<TimedPath> parseTumTrajectory(std::string_view text, const QString& path) {
+Result<TimedPath> parsePressureTrajectory(std::string_view text, const QString& path) {
     TimedPath out;
     std::size_t pos = 0;
     int lineNumber = 0;
@@ -69,15 +69,15 @@ Result<TimedPath> parseTumTrajectory(std::string_view text, const QString& path)
     return out;
 }
 
-Result<TimedPath> readTumTrajectoryFile(const QString& path) {
+Result<TimedPath> readPressureTrajectory(const QString& path) {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
         return Error::io(path, QStringLiteral("cannot open: %1").arg(file.errorString()));
     const QByteArray bytes = file.readAll();
-    return parseTumTrajectory(std::string_view(bytes.constData(), std::size_t(bytes.size())), path);
+    return parsePressureTrajectory(std::string_view(bytes.constData(), std::size_t(bytes.size())), path);
 }
 
-Status writeTumTrajectoryFile(const QString& path, const TimedPath& trajectory) {
+Status writePressureTrajectory(const QString& path, const TimedPath& trajectory) {
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
         return Error::io(path, QStringLiteral("cannot write: %1").arg(file.errorString()));

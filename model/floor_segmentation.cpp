@@ -429,8 +429,8 @@ Result<Segmentation> segmentPressure(const PressureSeries& series, const Segment
         cp.minRateHpaPerS = parameters.minRateHpaPerS;
         cp.sameLevelHpa = parameters.sameFloorHpa;
         cp.minPlateauS = r.minPlateauS;
-        const ChangePoints found = findPlateaus(series, cp);
-        r.smoothedHpa = found.fittedHpa;
+        ChangePoints found = findPlateaus(series, cp);
+        r.smoothedHpa = std::move(found.fittedHpa);
         r.deltaHpa.assign(n, 0.0);
         for (std::size_t t = 1; t < n; ++t)
             r.deltaHpa[t] = std::abs(r.smoothedHpa[t] - r.smoothedHpa[t - 1]);

@@ -176,7 +176,7 @@ int main(int argc, char** argv) {
             return fail(route.error().toString());
         run = std::move(route.value().run);
         if (parser.isSet(trajectory))
-            if (auto e = writeTumTrajectoryFile(parser.value(trajectory), route.value().path))
+            if (auto e = writePressureTrajectory(parser.value(trajectory), route.value().path))
                 return fail(e->toString());
     } else if (name == QLatin1String("week")) {
         run = sim::simulateLongRun(7 * 86400.0, options);

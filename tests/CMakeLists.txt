@@ -70,6 +70,10 @@ waymark_test(waymark_route_panel_tests WIDGETS
     SOURCES widgets/route_panel_test.cpp
     LIBS waymark_map_editor waymark_io)
 
+waymark_test(waymark_quantity_layer_tests WIDGETS
+    SOURCES widgets/quantity_layer_test.cpp
+    LIBS waymark_map_editor waymark_sim waymark_io)
+
 waymark_test(waymark_cli_tests
     SOURCES cli/cli_test.cpp cli/demo_hospital_test.cpp cli/topology_cli_test.cpp
     LIBS waymark_demo waymark_io)

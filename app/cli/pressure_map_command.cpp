@@ -184,7 +184,7 @@ int runPressureMap(const QStringList& args) {
         printError(kCommand, e);
         return Failed;
     }
-    auto path = readTumTrajectoryFile(parser.value(trajectory));
+    auto path = readPressureTrajectory(parser.value(trajectory));
     if (!path) {
         printError(kCommand, path.error());
         return exitCodeFor(path.error());

@@ -70,9 +70,28 @@ TEST(FloorImportDialog, SwitchingToTheThesisRuleReanalyses) {
     ASSERT_TRUE(dialog.loadLog(log));
     const double robust = dialog.segmentation()->threshold;
     auto* method = dialog.findChild<QComboBox*>();
-    method->setCurrentIndex(1);
+    method->setCurrentIndex(method->findData(QStringLiteral("thesis")));
     ASSERT_TRUE(dialog.segmentation());
     EXPECT_EQ(dialog.segmentation()->parameters.method, ThresholdMethod::Thesis);
     EXPECT_DOUBLE_EQ(*dialog.segmentation()->parameters.k, 2.0);
     EXPECT_NE(dialog.segmentation()->threshold, robust);
+}
+
+TEST(FloorImportDialog, ShowsTheDefaultMethodWithItsParameters) {
+    // The default is the change-point method: the dialog names it (not the thesis's rule) with its k
+    // and its 8 s minimum stay, and the phone climb it analyses has its six floors.
+    QTemporaryDir dir;
+    const sim::SimulatedRun run = sim::simulateClimb(sim::evenBuilding(6, 0.3), 20, 40, sim::phoneOptions(4));
+    const QString log = dir.filePath(QStringLiteral("phone.csv"));
+    ASSERT_FALSE(writePressureLog(log, run.log, PressureLogFormat::SensorLogger));
+    Document doc;
+    FloorImportDialog dialog(&doc);
+    ASSERT_TRUE(dialog.loadLog(log));
+    auto* method = dialog.findChild<QComboBox*>();
+    EXPECT_EQ(method->currentData().toString(), QStringLiteral("changepoint"));
+    ASSERT_TRUE(dialog.segmentation());
+    EXPECT_EQ(dialog.segmentation()->parameters.method, ThresholdMethod::ChangePoint);
+    EXPECT_DOUBLE_EQ(*dialog.segmentation()->parameters.k, 4.0);
+    EXPECT_DOUBLE_EQ(*dialog.segmentation()->parameters.minPlateauS, 8.0);
+    EXPECT_EQ(dialog.segmentation()->floors.size(), 6u);
 }

@@ -16,30 +16,30 @@
 using namespace waymark;
 
 TEST(TumTrajectory, ReadsPosesSkippingCommentsAndRefusesBadLinesByNumber) {
-    auto t = parseTumTrajectory("# ground truth trajectory\n"
-                                "# timestamp tx ty tz qx qy qz qw\n"
-                                "1772438400.000000 1.0 2.0 0.0 0 0 0 1\n"
-                                "\n"
-                                "1772438400.100000 1.05 2.0 0.0 0 0 0.0499792 0.9987503\n",
-                                QStringLiteral("trajectory.txt"));
+    auto t = parsePressureTrajectory("# ground truth trajectory\n"
+                                     "# timestamp tx ty tz qx qy qz qw\n"
+                                     "1772438400.000000 1.0 2.0 0.0 0 0 0 1\n"
+                                     "\n"
+                                     "1772438400.100000 1.05 2.0 0.0 0 0 0.0499792 0.9987503\n",
+                                     QStringLiteral("trajectory.txt"));
     ASSERT_TRUE(t) << t.error().toString().toStdString();
     ASSERT_EQ(t.value().points.size(), 2u);
     EXPECT_TRUE(t.value().absoluteTimes);
     EXPECT_DOUBLE_EQ(t.value().points[1].x, 1.05);
     EXPECT_NEAR(t.value().points[1].timeS, 1772438400.1, 1e-6);
 
-    auto fields = parseTumTrajectory("0 1 2 3 0 0 0 1\n1 1 2 3 0 0 1\n", QStringLiteral("t.txt"));
+    auto fields = parsePressureTrajectory("0 1 2 3 0 0 0 1\n1 1 2 3 0 0 1\n", QStringLiteral("t.txt"));
     ASSERT_FALSE(fields);
     EXPECT_EQ(fields.error().location, QStringLiteral("line 2"));
     EXPECT_TRUE(fields.error().message.contains(QStringLiteral("found 7 field(s)")));
-    auto number = parseTumTrajectory("0 1 2 3 0 0 0 1\n1 1 x 3 0 0 0 1\n", QStringLiteral("t.txt"));
+    auto number = parsePressureTrajectory("0 1 2 3 0 0 0 1\n1 1 x 3 0 0 0 1\n", QStringLiteral("t.txt"));
     ASSERT_FALSE(number);
     EXPECT_TRUE(number.error().message.contains(QStringLiteral("field 3 “x”")));
-    auto back =
-        parseTumTrajectory("5 1 2 3 0 0 0 1\n6 1 2 3 0 0 0 1\n4 1 2 3 0 0 0 1\n", QStringLiteral("t.txt"));
+    auto back = parsePressureTrajectory("5 1 2 3 0 0 0 1\n6 1 2 3 0 0 0 1\n4 1 2 3 0 0 0 1\n",
+                                        QStringLiteral("t.txt"));
     ASSERT_FALSE(back);
     EXPECT_EQ(back.error().location, QStringLiteral("line 3"));
-    EXPECT_FALSE(parseTumTrajectory("# nothing\n", QStringLiteral("t.txt")));
+    EXPECT_FALSE(parsePressureTrajectory("# nothing\n", QStringLiteral("t.txt")));
 }
 
 TEST(TumTrajectory, RoundTrips) {
@@ -47,8 +47,8 @@ TEST(TumTrajectory, RoundTrips) {
     for (int i = 0; i < 50; ++i)
         path.points.push_back({1772438400.0 + 0.1 * i, 0.5 * i, -0.25 * i});
     QTemporaryDir dir;
-    ASSERT_FALSE(writeTumTrajectoryFile(dir.filePath(QStringLiteral("t.txt")), path));
-    auto back = readTumTrajectoryFile(dir.filePath(QStringLiteral("t.txt")));
+    ASSERT_FALSE(writePressureTrajectory(dir.filePath(QStringLiteral("t.txt")), path));
+    auto back = readPressureTrajectory(dir.filePath(QStringLiteral("t.txt")));
     ASSERT_TRUE(back);
     ASSERT_EQ(back.value().points.size(), 50u);
     for (int i = 0; i < 50; ++i) {

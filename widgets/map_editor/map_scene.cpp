@@ -2,6 +2,7 @@
 
 #include "annotation_item.h"
 #include "grid_layer_item.h"
+#include "quantity_layer_item.h"
 #include "robot_layer_item.h"
 #include "topology_overlay_item.h"
 
@@ -59,6 +60,27 @@ MapScene::MapScene(Document* document, SelectionModel* selection, const QString&
 }
 
 MapScene::~MapScene() = default;
+
+void MapScene::setQuantityLayer(const PressureMap& layer, MapQuantity quantity) {
+    clearQuantityLayer();
+    m_quantity = new QuantityLayerItem(layer, quantity, m_toScene);
+    addItem(m_quantity);
+}
+
+void MapScene::clearQuantityLayer() {
+    delete m_quantity;
+    m_quantity = nullptr;
+}
+
+void MapScene::setQuantityLayerVisible(bool visible) {
+    if (m_quantity)
+        m_quantity->setVisible(visible);
+}
+
+void MapScene::setQuantityLayerOpacity(double opacity) {
+    if (m_quantity)
+        m_quantity->setLayerOpacity(opacity);
+}
 
 const LocalMap* MapScene::map() const {
     return m_document->project().find<LocalMap>(m_mapId);

@@ -4,6 +4,7 @@
 
 #include "io/grid_image.h"
 #include "model/document.h"
+#include "model/pressure_map.h"
 
 #include <QGraphicsScene>
 #include <QHash>
@@ -17,6 +18,7 @@ namespace waymark {
 
 class AnnotationItem;
 class GridLayerItem;
+class QuantityLayerItem;
 class RobotLayerItem;
 struct RobotMarker;
 class TopologyOverlayItem;
@@ -75,6 +77,14 @@ public:
     std::size_t robotCount() const;
     void setColorScheme(ColorScheme scheme);
 
+    /// A pressure or temperature map over the grid (replacing any before); clearQuantityLayer removes it.
+    void setQuantityLayer(const PressureMap& layer, MapQuantity quantity);
+    void clearQuantityLayer();
+    /// Null when there is none.
+    QuantityLayerItem* quantityLayer() const { return m_quantity; }
+    void setQuantityLayerVisible(bool visible);
+    void setQuantityLayerOpacity(double opacity);
+
 Q_SIGNALS:
     /// The map this scene shows was removed from the project.
     void mapRemoved();
@@ -99,6 +109,7 @@ private:
     QGraphicsPathItem* m_route = nullptr;
     QHash<QString, AnnotationItem*> m_items;
     RobotLayerItem* m_robots = nullptr;
+    QuantityLayerItem* m_quantity = nullptr;
 };
 
 } // namespace waymark
