@@ -213,8 +213,13 @@ ChangePoints findPlateaus(const PressureSeries& s, const ChangePointParameters& 
 
     // Bins of raw samples: prefix sums of count, y and y² (y from the first sample, for precision).
     const double y0 = s.pressureHpa[0];
+    const auto bins = std::size_t(s.durationS() / r.binS) + 2;
     std::vector<std::size_t> binFirst;
     std::vector<double> pn{0.0}, py{0.0}, pyy{0.0};
+    binFirst.reserve(bins + 1);
+    pn.reserve(bins + 1);
+    py.reserve(bins + 1);
+    pyy.reserve(bins + 1);
     long long key = -1;
     for (std::size_t i = 0; i < n; ++i) {
         const auto k = static_cast<long long>(std::floor(s.timeS[i] / r.binS));
