@@ -71,7 +71,7 @@ waymark_test(waymark_route_panel_tests WIDGETS
     LIBS waymark_map_editor waymark_io)
 
 waymark_test(waymark_quantity_layer_tests WIDGETS
-    SOURCES widgets/quantity_layer_test.cpp
+    SOURCES widgets/quantity_layer_test.cpp widgets/pressure_layer_dialog_test.cpp
     LIBS waymark_map_editor waymark_sim waymark_io)
 
 waymark_test(waymark_cli_tests

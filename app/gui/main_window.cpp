@@ -12,6 +12,7 @@
 #include "widgets/map_editor/annotation_item.h"
 #include "widgets/map_editor/map_scene.h"
 #include "widgets/map_editor/map_view.h"
+#include "widgets/map_editor/pressure_layer_dialog.h"
 #include "widgets/map_editor/tools/annotation_editing.h"
 #include "widgets/map_editor/tools/tool_manager.h"
 
@@ -189,6 +190,22 @@ void MainWindow::createActions() {
     connect(m_topologyToggle, &QAction::toggled, this, [this](bool on) {
         if (m_scene)
             m_scene->setTopologyVisible(on);
+    });
+    // The pressure or temperature map of the open map (thesis §4.5), from a log and the robot's path.
+    view->addAction(QStringLiteral("&Pressure Map…"), this, [this] {
+        if (!m_scene)
+            return;
+        auto* dialog = new PressureLayerDialog(m_scene.get(), this);
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        connect(m_scene.get(), &QObject::destroyed, dialog, &QWidget::close); // another map opened
+        dialog->show();
+    });
+    QAction* layerToggle = view->addAction(QStringLiteral("Show Pressure &Map"));
+    layerToggle->setCheckable(true);
+    layerToggle->setChecked(true);
+    connect(layerToggle, &QAction::toggled, this, [this](bool on) {
+        if (m_scene)
+            m_scene->setQuantityLayerVisible(on);
     });
     QMenu* colours = view->addMenu(QStringLiteral("&Colours"));
     auto* schemes = new QActionGroup(this);

@@ -4,6 +4,7 @@ add_library(waymark_map_editor STATIC
     grid_layer_item.cpp
     map_scene.cpp
     map_view.cpp
+    pressure_layer_dialog.cpp
     quantity_layer_item.cpp
     route_panel.cpp
     robot_layer_item.cpp
