@@ -1,4 +1,5 @@
 // Reading pressure logs: the phone apps' exports as they come, units, times, and bad input.
+#include "io/csv_fields.h"
 #include "io/pressure_log.h"
 
 #include "support/test_files.h"
@@ -8,6 +9,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <string>
 
 using namespace waymark;
 
@@ -303,4 +308,38 @@ TEST(PressureLog, RefusesMixedUnitsWithTheLine) {
     EXPECT_EQ(log.error().location, QStringLiteral("line 4"));
     EXPECT_TRUE(log.error().message.contains(QStringLiteral("mixed units")))
         << log.error().toString().toStdString();
+}
+
+TEST(CsvFields, NumbersParseExactlyAsStrtodDoes) {
+    // The fast path for plain decimals must give the same double as the C library (the oracle), bit for
+    // bit: loggers' pressures, nanosecond clocks, negative and long fractions, and what falls back.
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> pressure(300.0, 1100.0);
+    std::vector<std::string> texts{"1009.9176025390625",
+                                   "1772438400123456789",
+                                   "-0.0625",
+                                   "0",
+                                   "12345678901234567890",
+                                   "1.68164E+18",
+                                   "101325",
+                                   "0.1",
+                                   "1e-3",
+                                   "9007199254740993.5"};
+    char buffer[64];
+    for (int i = 0; i < 2000; ++i) {
+        std::snprintf(buffer, sizeof buffer, "%.*f", int(rng() % 12), pressure(rng));
+        texts.emplace_back(buffer);
+        std::snprintf(buffer, sizeof buffer, "%llu", static_cast<unsigned long long>(rng() >> (rng() % 40)));
+        texts.emplace_back(buffer);
+    }
+    for (const std::string& t : texts) {
+        double v = 0;
+        ASSERT_EQ(csv::parseNumber(t, false, v), csv::NumberParse::Ok) << t;
+        EXPECT_EQ(v, std::strtod(t.c_str(), nullptr)) << t;
+    }
+    double v = 0;
+    EXPECT_EQ(csv::parseNumber("1.2.3", false, v), csv::NumberParse::Invalid);
+    EXPECT_EQ(csv::parseNumber("-", false, v), csv::NumberParse::Invalid);
+    EXPECT_EQ(csv::parseNumber("1013,25", true, v), csv::NumberParse::Ok);
+    EXPECT_EQ(v, 1013.25);
 }
