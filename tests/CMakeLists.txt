@@ -72,6 +72,10 @@ waymark_test(waymark_route_panel_tests WIDGETS
     SOURCES widgets/route_panel_test.cpp
     LIBS waymark_map_editor waymark_io)
 
+waymark_test(waymark_quantity_layer_tests WIDGETS
+    SOURCES widgets/quantity_layer_test.cpp widgets/pressure_layer_dialog_test.cpp
+    LIBS waymark_map_editor waymark_sim waymark_io)
+
 waymark_test(waymark_cli_tests
     SOURCES cli/cli_test.cpp cli/demo_hospital_test.cpp cli/topology_cli_test.cpp
     LIBS waymark_demo waymark_io)
@@ -113,7 +117,7 @@ waymark_test(waymark_tag_designer_tests
 
 waymark_test(waymark_floors_tests
     SOURCES floors/pressure_log_test.cpp floors/floor_segmentation_test.cpp floors/vertical_localization_test.cpp
-            floors/floor_import_test.cpp
+            floors/floor_import_test.cpp floors/segmentation_matrix_test.cpp floors/pressure_map_test.cpp
     LIBS waymark_sim waymark_io waymark_model)
 
 # The floor stack widgets and VTK rendering: a QApplication on the real (Xvfb) display with VTK's

@@ -79,8 +79,12 @@ const QString& simulatedRun() {
         const Run sim = runProgram(QStringLiteral(WAYMARK_EXPLORE_SIM),
                                    {QStringLiteral("--project"), test::sourcePath(QStringLiteral("resources/demo/bispebjerg.waymark")),
                                     QStringLiteral("--map"), QStringLiteral("icu"), QStringLiteral("--out"), out,
-                                    QStringLiteral("--jitter"), QStringLiteral("0.1"), QStringLiteral("--drift"),
-                                    QStringLiteral("--seed"), QStringLiteral("7")});
+                                    // Plates a robot can read from a metre: a 1280 × 800 camera, codes
+                                    // of the name and the Waymark fields (44 × 44 modules at 150 mm).
+                                    QStringLiteral("--resolution"), QStringLiteral("1280x800"),
+                                    QStringLiteral("--payload"), QStringLiteral("compact"), QStringLiteral("--fps"),
+                                    QStringLiteral("5"), QStringLiteral("--jitter"), QStringLiteral("0.1"),
+                                    QStringLiteral("--drift"), QStringLiteral("--seed"), QStringLiteral("7")});
         EXPECT_EQ(sim.exitCode, 0) << sim.err.toStdString();
         return out;
     }();
@@ -219,7 +223,7 @@ TEST(DecodeCli, ReadsPhotographsAtLeastAsOftenAsZxingReader) {
                                 QStringLiteral("--seed"), QStringLiteral("3")});
     ASSERT_EQ(sim.exitCode, 0) << sim.err.toStdString();
     const QJsonObject truth = parse(QString::fromUtf8(test::readFile(photos + QStringLiteral("/truth.json"))));
-    const QJsonArray images = truth[QStringLiteral("images")].toArray();
+    const QJsonArray images = truth[QStringLiteral("photos")].toArray();
     ASSERT_GE(images.size(), 24);
     int ours = 0, theirs = 0;
     for (const QJsonValue& image : images) {

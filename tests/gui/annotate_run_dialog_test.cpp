@@ -29,7 +29,8 @@ QString simulateIcuRun(const QTemporaryDir& dir) {
     sim.start(QStringLiteral(WAYMARK_EXPLORE_SIM),
               {QStringLiteral("--project"), test::sourcePath(QStringLiteral("resources/demo/bispebjerg.waymark")),
                QStringLiteral("--map"), QStringLiteral("icu"), QStringLiteral("--out"), out, QStringLiteral("--seed"),
-               QStringLiteral("5")});
+               QStringLiteral("5"), QStringLiteral("--resolution"), QStringLiteral("1280x800"), QStringLiteral("--payload"),
+               QStringLiteral("compact"), QStringLiteral("--fps"), QStringLiteral("4")});
     EXPECT_TRUE(sim.waitForFinished(240000));
     EXPECT_EQ(sim.exitCode(), 0) << sim.readAllStandardError().toStdString();
     return out;

@@ -5,6 +5,8 @@ add_library(waymark_map_editor STATIC
     map_scene.cpp
     exploration_overlay_item.cpp
     map_view.cpp
+    pressure_layer_dialog.cpp
+    quantity_layer_item.cpp
     route_panel.cpp
     robot_layer_item.cpp
     selection_model.cpp
