@@ -68,23 +68,26 @@ FrameResult processFrame(const RunFrame& frame, const CameraModel& camera, const
     return result;
 }
 
-struct Motion {
-    double speed = 0.0;    ///< m/s
-    double turnRate = 0.0; ///< rad/s
-};
-
-/// How fast the robot moved and turned around time t (over ±50 ms of its path).
-Motion motionAt(const Trajectory& path, double t) {
+/// How fast the code's corners move in the (ideal) image around time t, as the robot moves along its
+/// path (±50 ms), for the code where this sighting's best solution puts it.
+Eigen::Matrix<double, 8, 1> cornerVelocity(const ExplorationRun& run, const CodeSighting& s, double width, double t) {
+    Eigen::Matrix<double, 8, 1> velocity = Eigen::Matrix<double, 8, 1>::Zero();
     constexpr double h = 0.05;
-    const auto a = path.poseAt(std::max(path.startTime(), t - h), 1e9);
-    const auto b = path.poseAt(std::min(path.endTime(), t + h), 1e9);
-    if (!a || !b)
-        return {};
-    const double dt = std::min(path.endTime(), t + h) - std::max(path.startTime(), t - h);
-    if (dt <= 0)
-        return {};
-    const Eigen::AngleAxisd turn(a->linear().transpose() * b->linear());
-    return {(b->translation() - a->translation()).norm() / dt, std::abs(turn.angle()) / dt};
+    const double t0 = std::max(run.trajectory.startTime(), t - h), t1 = std::min(run.trajectory.endTime(), t + h);
+    const auto a = run.trajectory.poseAt(t0, 1e9), b = run.trajectory.poseAt(t1, 1e9);
+    if (s.candidates.empty() || !a || !b || t1 <= t0)
+        return velocity;
+    const Eigen::Isometry3d codeInMap = s.mapFromCamera * s.candidates.front().cameraFromCode;
+    const Eigen::Isometry3d cameraA = (*a * run.rig.cameraInBase).inverse() * codeInMap;
+    const Eigen::Isometry3d cameraB = (*b * run.rig.cameraInBase).inverse() * codeInMap;
+    const auto corners = codeCornerPoints(width);
+    for (int c = 0; c < 4; ++c) {
+        const Eigen::Vector3d qa = cameraA * corners[std::size_t(c)], qb = cameraB * corners[std::size_t(c)];
+        if (qa.z() <= 1e-3 || qb.z() <= 1e-3)
+            return Eigen::Matrix<double, 8, 1>::Zero();
+        velocity.segment<2>(2 * c) = (run.camera.project(qb) - run.camera.project(qa)) / (t1 - t0);
+    }
+    return velocity;
 }
 
 QString keyOf(const DetectedCode& code) {
@@ -187,7 +190,6 @@ Result<RunScan> scanExplorationRun(const ExplorationRun& run, const ScanOptions&
         const auto base = run.trajectory.poseAt(t, options.maxTimeGapS);
         if (!base)
             continue;
-        const Motion motion = motionAt(run.trajectory, t);
         bool used = false;
         for (const DetectedCode& code : r.codes) {
             const QString key = keyOf(code);
@@ -220,11 +222,7 @@ Result<RunScan> scanExplorationRun(const ExplorationRun& run, const ScanOptions&
             s.sidePx = code.sidePixels();
             s.candidates = solveSquarePose(s.corners, run.camera, sc.widthM);
             s.mapFromCamera = *base * run.rig.cameraInBase;
-            if (!s.candidates.empty()) {
-                // The image moves by f·(ω + v/d) pixels a second while the robot turns at ω and drives at v.
-                const double distance = std::max(0.1, s.candidates.front().cameraFromCode.translation().norm());
-                s.timingPx = run.camera.fx * options.timeUncertaintyS * (motion.turnRate + motion.speed / distance);
-            }
+            s.cornerVelocity = cornerVelocity(run, s, sc.widthM, t);
             sc.sightings.push_back(std::move(s));
             sc.imageCorners.push_back(code.corners);
             used = true;

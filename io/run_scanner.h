@@ -49,9 +49,6 @@ struct ScanOptions {
     double fallbackCodeWidthMm = 0.0;
     double markerWidthMm = 200.0; ///< ceiling markers' printed width (their code says nothing)
     double maxTimeGapS = 0.2;     ///< frames further from a path sample are not used
-    /// How uncertain a frame's time stamp is (camera and path clocks, exposure): with the robot's motion
-    /// it gives each sighting's timing error, which weighs it in the fusion.
-    double timeUncertaintyS = 0.05;
     int threads = 0;              ///< 0: one per core
 };
 

@@ -76,9 +76,25 @@ Eigen::Isometry3d poseOf(const Params& p, CodeMounting mounting) {
     return pose;
 }
 
-/// The reprojection residuals (2 per corner) of the sightings `used` for the code pose p.
+/// The whitening of one sighting's 8 residuals: corner noise σc on each, plus a timing error σt along
+/// the corners' joint image velocity m, Σ = σc² I + σt² m mᵀ; returns Σ^(-1/2), scaled so that pure
+/// corner noise keeps unit weight per pixel.
+Eigen::Matrix<double, 8, 8> whitening(const CodeSighting& s, const FusionOptions& options) {
+    Eigen::Matrix<double, 8, 8> w = Eigen::Matrix<double, 8, 8>::Identity();
+    const double speed = s.cornerVelocity.norm();
+    if (speed <= 0.0)
+        return w;
+    const Eigen::Matrix<double, 8, 1> u = s.cornerVelocity / speed;
+    const double ratio = options.timeUncertaintyS * speed / options.cornerNoisePx;
+    w -= (1.0 - 1.0 / std::sqrt(1.0 + ratio * ratio)) * (u * u.transpose());
+    return w;
+}
+
+/// The reprojection residuals (2 per corner) of the sightings `used` for the code pose p, each sighting's
+/// whitened for its timing error.
 Eigen::VectorXd residuals(const Params& p, CodeMounting mounting, double width, const CameraModel& camera,
-                          const std::vector<CodeSighting>& sightings, const std::vector<int>& used) {
+                          const std::vector<CodeSighting>& sightings, const std::vector<int>& used,
+                          const std::vector<Eigen::Matrix<double, 8, 8>>& whiten) {
     const Eigen::Isometry3d codeInMap = poseOf(p, mounting);
     const auto corners = codeCornerPoints(width);
     Eigen::VectorXd r(Eigen::Index(used.size() * 8));
@@ -86,13 +102,15 @@ Eigen::VectorXd residuals(const Params& p, CodeMounting mounting, double width, 
     for (int i : used) {
         const CodeSighting& s = sightings[std::size_t(i)];
         const Eigen::Isometry3d cameraFromCode = s.mapFromCamera.inverse() * codeInMap;
+        Eigen::Matrix<double, 8, 1> e;
         for (int c = 0; c < 4; ++c) {
             const Eigen::Vector3d q = cameraFromCode * corners[std::size_t(c)];
             // Behind the camera: a large residual, not a projection through the centre.
             const Eigen::Vector2d px = q.z() > 1e-3 ? camera.project(q) : Eigen::Vector2d(1e4, 1e4);
-            r.segment<2>(k) = px - s.corners[std::size_t(c)];
-            k += 2;
+            e.segment<2>(2 * c) = px - s.corners[std::size_t(c)];
         }
+        r.segment<8>(k) = whiten[std::size_t(i)] * e;
+        k += 8;
     }
     return r;
 }
@@ -100,7 +118,8 @@ Eigen::VectorXd residuals(const Params& p, CodeMounting mounting, double width, 
 /// Levenberg-Marquardt with Huber weights (1.5 px) and a numeric Jacobian; returns the fitted pose and
 /// the Jacobian at the solution.
 Params refine(Params p, CodeMounting mounting, double width, const CameraModel& camera,
-              const std::vector<CodeSighting>& sightings, const std::vector<int>& used, Eigen::MatrixXd* jacobian) {
+              const std::vector<CodeSighting>& sightings, const std::vector<int>& used,
+              const std::vector<Eigen::Matrix<double, 8, 8>>& whiten, Eigen::MatrixXd* jacobian) {
     constexpr double kHuber = 1.5;
     double lambda = 1e-3;
     auto weightedCost = [&](const Eigen::VectorXd& r) {
@@ -111,7 +130,7 @@ Params refine(Params p, CodeMounting mounting, double width, const CameraModel& 
         }
         return cost;
     };
-    Eigen::VectorXd r = residuals(p, mounting, width, camera, sightings, used);
+    Eigen::VectorXd r = residuals(p, mounting, width, camera, sightings, used, whiten);
     double cost = weightedCost(r);
     Eigen::MatrixXd J(r.size(), 4);
     for (int iteration = 0; iteration < 50; ++iteration) {
@@ -120,16 +139,13 @@ Params refine(Params p, CodeMounting mounting, double width, const CameraModel& 
             Params a = p, b = p;
             a[j] += steps[j];
             b[j] -= steps[j];
-            J.col(j) = (residuals(a, mounting, width, camera, sightings, used) -
-                        residuals(b, mounting, width, camera, sightings, used)) /
+            J.col(j) = (residuals(a, mounting, width, camera, sightings, used, whiten) -
+                        residuals(b, mounting, width, camera, sightings, used, whiten)) /
                        (2 * steps[j]);
         }
         Eigen::VectorXd w(r.size());
-        for (Eigen::Index i = 0; i < r.size(); ++i) {
-            // Huber, times the sighting's weight: one pixel of corner noise against its timing error.
-            const double timing = sightings[std::size_t(used[std::size_t(i / 8)])].timingPx;
-            w[i] = (std::abs(r[i]) <= kHuber ? 1.0 : kHuber / std::abs(r[i])) / (1.0 + timing * timing);
-        }
+        for (Eigen::Index i = 0; i < r.size(); ++i)
+            w[i] = std::abs(r[i]) <= kHuber ? 1.0 : kHuber / std::abs(r[i]);
         const Eigen::Matrix4d H = J.transpose() * w.asDiagonal() * J;
         const Eigen::Vector4d g = J.transpose() * (w.asDiagonal() * r);
         bool improved = false;
@@ -137,7 +153,7 @@ Params refine(Params p, CodeMounting mounting, double width, const CameraModel& 
             Eigen::Matrix4d A = H;
             A.diagonal() *= 1.0 + lambda;
             const Params candidate = p - A.ldlt().solve(g);
-            const Eigen::VectorXd rc = residuals(candidate, mounting, width, camera, sightings, used);
+            const Eigen::VectorXd rc = residuals(candidate, mounting, width, camera, sightings, used, whiten);
             const double c = weightedCost(rc);
             if (c < cost) {
                 const double gain = cost - c;
@@ -208,10 +224,14 @@ std::optional<FusedCode> fuseCodeSightings(const std::vector<CodeSighting>& sigh
     }
     Params p(median(xs), median(ys), median(zs), consensusYaw(hypotheses));
 
+    // Per sighting (indexed as `sightings`): corner noise and the timing error along the image motion.
+    std::vector<Eigen::Matrix<double, 8, 8>> whiten;
+    for (const CodeSighting& s : sightings)
+        whiten.push_back(whitening(s, options));
     Eigen::MatrixXd J;
     for (int round = 0; round < 3; ++round) {
-        p = refine(p, mounting, widthM, camera, sightings, used, &J);
-        const Eigen::VectorXd r = residuals(p, mounting, widthM, camera, sightings, used);
+        p = refine(p, mounting, widthM, camera, sightings, used, whiten, &J);
+        const Eigen::VectorXd r = residuals(p, mounting, widthM, camera, sightings, used, whiten);
         std::vector<double> rms;
         for (std::size_t k = 0; k < used.size(); ++k)
             rms.push_back(std::sqrt(r.segment(Eigen::Index(k * 8), 8).squaredNorm() / 4.0));
@@ -231,7 +251,7 @@ std::optional<FusedCode> fuseCodeSightings(const std::vector<CodeSighting>& sigh
         used = std::move(kept);
         hypotheses = std::move(keptHypotheses);
     }
-    const Eigen::VectorXd r = residuals(p, mounting, widthM, camera, sightings, used);
+    const Eigen::VectorXd r = residuals(p, mounting, widthM, camera, sightings, used, whiten);
     fused.position = p.head<3>();
     fused.yaw = normalizeAngle(p[3]);
     fused.used = int(used.size());

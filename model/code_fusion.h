@@ -16,6 +16,12 @@ struct FusionOptions {
     double minSidePx = 18.0;         ///< a code smaller in the image is not trusted
     double mountingToleranceRad = 0.35; ///< a pose further from the mounting (20°) is the wrong solution
     double outlierPx = 3.0;          ///< a sighting whose corners miss by more (RMS) after the fit is dropped
+    double cornerNoisePx = 1.0;      ///< the corners' own noise (one standard deviation)
+    /// How uncertain a frame's time stamp is against the path (clocks, exposure; one standard deviation).
+    /// With the corners' image velocity it gives each sighting an error that moves its four corners
+    /// together, which the fit does not hold against the code (a robot driving towards a ceiling marker
+    /// with a late stamp sees it lower, not the marker lower).
+    double timeUncertaintyS = 0.05;
 };
 
 /// Why a sighting did not count.

@@ -30,9 +30,10 @@ struct CodeSighting {
     double sidePx = 0.0;   ///< the code's side length in the image
     std::vector<SquarePoseCandidate> candidates;
     Eigen::Isometry3d mapFromCamera = Eigen::Isometry3d::Identity(); ///< the robot's pose times the rig's
-    /// How far (pixels) the code's image may be off because the frame's time stamp is uncertain while the
-    /// robot moves or turns: a sighting taken while turning fast counts less.
-    double timingPx = 0.0;
+    /// How fast the code's corners move in the image as the robot moves (pixels a second, x and y of the
+    /// four corners): a time stamp off by δt puts all four off by δt times this, together. The fusion
+    /// weighs each sighting's residuals with that correlated error (see FusionOptions::timeUncertaintyS).
+    Eigen::Matrix<double, 8, 1> cornerVelocity = Eigen::Matrix<double, 8, 1>::Zero();
 };
 
 /// The code's own frame in the map for a mounting and a yaw: x to the right as printed, y up as printed,

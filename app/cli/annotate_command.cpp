@@ -47,7 +47,7 @@ QJsonArray sightingsToJson(const FusedCode& f, const ScannedCode& code, const Ex
                       {QStringLiteral("time"), s.time},
                       {QStringLiteral("verdict"), toString(f.verdicts[i])},
                       {QStringLiteral("side_px"), s.sidePx},
-                      {QStringLiteral("timing_px"), s.timingPx},
+                      {QStringLiteral("image_speed_px_s"), s.cornerVelocity.norm() / 2.0},
                       {QStringLiteral("distance_m"), e.distanceM},
                       {QStringLiteral("view_angle_rad"), e.viewAngleRad}};
         if (std::isfinite(e.position.x()))

@@ -22,13 +22,13 @@ using namespace waymark;
 
 namespace {
 
-struct Run {
+struct Outcome {
     int exitCode = -1;
     QString out;
     QString err;
 };
 
-Run runProgram(const QString& program, const QStringList& args, int timeoutMs = 240000) {
+Outcome runProgram(const QString& program, const QStringList& args, int timeoutMs = 240000) {
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.remove(QStringLiteral("DISPLAY"));
@@ -41,7 +41,7 @@ Run runProgram(const QString& program, const QStringList& args, int timeoutMs = 
             QString::fromUtf8(p.readAllStandardError())};
 }
 
-Run waymark(const QStringList& args) {
+Outcome runWaymark(const QStringList& args) {
     return runProgram(QStringLiteral(WAYMARK_CLI), args);
 }
 
@@ -76,7 +76,7 @@ const QString& simulatedRun() {
     static QTemporaryDir dir;
     static const QString run = [] {
         const QString out = dir.filePath(QStringLiteral("run"));
-        const Run sim = runProgram(QStringLiteral(WAYMARK_EXPLORE_SIM),
+        const Outcome sim = runProgram(QStringLiteral(WAYMARK_EXPLORE_SIM),
                                    {QStringLiteral("--project"), test::sourcePath(QStringLiteral("resources/demo/bispebjerg.waymark")),
                                     QStringLiteral("--map"), QStringLiteral("icu"), QStringLiteral("--out"), out,
                                     // Plates a robot can read from a metre: a 1280 × 800 camera, codes
@@ -111,7 +111,7 @@ TEST(AnnotateCli, PlacesEveryVisibleDoorplateOfASimulatedRunWithinTheAccuracyTar
     QTemporaryDir dir;
     const QString project = demoWithoutPois(dir, QStringLiteral("icu"));
     const QByteArray before = test::readFile(project);
-    const Run dry = waymark({QStringLiteral("annotate"), project, QStringLiteral("--map"), QStringLiteral("icu"),
+    const Outcome dry = runWaymark({QStringLiteral("annotate"), project, QStringLiteral("--map"), QStringLiteral("icu"),
                              QStringLiteral("--run"), run, QStringLiteral("--json")});
     ASSERT_EQ(dry.exitCode, 0) << dry.err.toStdString();
     EXPECT_EQ(test::readFile(project), before); // without --save nothing is written
@@ -163,7 +163,7 @@ TEST(AnnotateCli, PlacesEveryVisibleDoorplateOfASimulatedRunWithinTheAccuracyTar
     EXPECT_LE(worstYaw, 0.03);
 
     // Saved: the POIs are back, with their plates, and a robot seeing a plate knows where it is.
-    const Run saved = waymark({QStringLiteral("annotate"), project, QStringLiteral("--map"), QStringLiteral("icu"),
+    const Outcome saved = runWaymark({QStringLiteral("annotate"), project, QStringLiteral("--map"), QStringLiteral("icu"),
                                QStringLiteral("--run"), run, QStringLiteral("--save")});
     ASSERT_EQ(saved.exitCode, 0) << saved.err.toStdString();
     const QJsonObject reopened = parse(QString::fromUtf8(test::readFile(project)));
@@ -174,9 +174,9 @@ TEST(AnnotateCli, PlacesEveryVisibleDoorplateOfASimulatedRunWithinTheAccuracyTar
             EXPECT_EQ(poi[QStringLiteral("plate")].toArray().size(), 4);
         }
     EXPECT_EQ(onIcu, doorplates);
-    EXPECT_EQ(waymark({QStringLiteral("validate"), project}).exitCode, 0);
+    EXPECT_EQ(runWaymark({QStringLiteral("validate"), project}).exitCode, 0);
 
-    const Run localized = waymark({QStringLiteral("localize"), project, QStringLiteral("--run"), run, QStringLiteral("--json")});
+    const Outcome localized = runWaymark({QStringLiteral("localize"), project, QStringLiteral("--run"), run, QStringLiteral("--json")});
     ASSERT_EQ(localized.exitCode, 0) << localized.err.toStdString();
     std::vector<double> pathErrors;
     for (const QJsonValue& frame : parse(localized.out)[QStringLiteral("frames")].toArray())
@@ -200,17 +200,17 @@ TEST(AnnotateCli, BadRunFilesAreNamedAndNothingIsWritten) {
     for (const char* name : {"rig.yaml", "trajectory.txt", "images.txt"})
         QFile::copy(run + QLatin1Char('/') + QLatin1String(name), broken + QLatin1Char('/') + QLatin1String(name));
     test::writeFile(broken + QStringLiteral("/camera.yaml"), "camera_matrix: {rows: 3, cols: 3, data: [525, 0, 319.5]}\n");
-    Run r = waymark({QStringLiteral("annotate"), project, QStringLiteral("--map"), QStringLiteral("icu"),
+    Outcome r = runWaymark({QStringLiteral("annotate"), project, QStringLiteral("--map"), QStringLiteral("icu"),
                      QStringLiteral("--run"), broken, QStringLiteral("--save")});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.err.contains(QLatin1String("camera.yaml: field 'camera_matrix' (line 1)"))) << r.err.toStdString();
     EXPECT_EQ(test::readFile(project), before);
 
-    r = waymark({QStringLiteral("annotate"), project, QStringLiteral("--map"), QStringLiteral("nowhere"),
+    r = runWaymark({QStringLiteral("annotate"), project, QStringLiteral("--map"), QStringLiteral("nowhere"),
                  QStringLiteral("--run"), run});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.err.contains(QString::fromUtf8("no map “nowhere”")));
-    r = waymark({QStringLiteral("annotate"), project, QStringLiteral("--map"), QStringLiteral("icu")});
+    r = runWaymark({QStringLiteral("annotate"), project, QStringLiteral("--map"), QStringLiteral("icu")});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_EQ(test::readFile(project), before);
 }
@@ -218,7 +218,7 @@ TEST(AnnotateCli, BadRunFilesAreNamedAndNothingIsWritten) {
 TEST(DecodeCli, ReadsPhotographsAtLeastAsOftenAsZxingReader) {
     QTemporaryDir dir;
     const QString photos = dir.filePath(QStringLiteral("photos"));
-    const Run sim = runProgram(QStringLiteral(WAYMARK_EXPLORE_SIM),
+    const Outcome sim = runProgram(QStringLiteral(WAYMARK_EXPLORE_SIM),
                                {QStringLiteral("--photos"), photos, QStringLiteral("--count"), QStringLiteral("24"),
                                 QStringLiteral("--seed"), QStringLiteral("3")});
     ASSERT_EQ(sim.exitCode, 0) << sim.err.toStdString();
@@ -229,14 +229,14 @@ TEST(DecodeCli, ReadsPhotographsAtLeastAsOftenAsZxingReader) {
     for (const QJsonValue& image : images) {
         const QString file = photos + QLatin1Char('/') + image[QStringLiteral("image")].toString();
         const QString text = image[QStringLiteral("text")].toString();
-        const Run decoded = waymark({QStringLiteral("decode"), file, QStringLiteral("--json")});
+        const Outcome decoded = runWaymark({QStringLiteral("decode"), file, QStringLiteral("--json")});
         for (const QJsonValue& img : parse(decoded.out)[QStringLiteral("images")].toArray())
             for (const QJsonValue& c : img[QStringLiteral("codes")].toArray())
                 if (c[QStringLiteral("text")].toString() == text) {
                     ++ours;
                     break;
                 }
-        const Run reference = runProgram(QStringLiteral("ZXingReader"), {QStringLiteral("-format"), QStringLiteral("DataMatrix"), file});
+        const Outcome reference = runProgram(QStringLiteral("ZXingReader"), {QStringLiteral("-format"), QStringLiteral("DataMatrix"), file});
         if (reference.exitCode == 0 && !reference.out.contains(QLatin1String("No barcode found")))
             ++theirs;
     }

@@ -264,3 +264,36 @@ TEST(CodeLocalization, GivesBackTheRobotPoseTheCornersWereSeenFrom) {
             EXPECT_NEAR(fix->heightM, 0.0, 1e-6);
     }
 }
+
+TEST(CodeFusion, PlacesACeilingMarkerSeenObliquelyOnTheWayTowardsIt) {
+    // A 200 mm marker 2.6 m up, passed as a robot drives towards it from 3.3 to 2.7 m: views at 55-61°
+    // from its normal, 26-35 px wide; the image stamps jittered by up to ±0.1 s.
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> jitter(-0.1, 0.1);
+    const CameraModel cam = [] {
+        CameraModel c;
+        c.width = 640, c.height = 480, c.fx = 525, c.fy = 525, c.cx = 319.5, c.cy = 239.5;
+        return c;
+    }();
+    const Eigen::Isometry3d rig = cameraInBase(15 * kPi / 180);
+    const Eigen::Isometry3d marker = codePose(CodeMounting::Ceiling, {16, 0, 2.6}, 0.0);
+    std::vector<CodeSighting> sightings;
+    for (int f = 0; f < 14; ++f) {
+        const double t = 0.1 * f;
+        auto robotAt = [](double time) { return basePose(12.45 + 0.5 * time, 0.0, 0.0); };
+        const auto quad = project(marker, 0.2, robotAt(t) * rig, cam, 0.3, rng);
+        ASSERT_TRUE(quad) << f;
+        CodeSighting s;
+        s.frame = f;
+        s.corners = *quad;
+        s.sidePx = side(*quad);
+        s.candidates = solveSquarePose(*quad, cam, 0.2);
+        s.mapFromCamera = robotAt(t + jitter(rng)) * rig;
+        sightings.push_back(s);
+    }
+    const auto fused = fuseCodeSightings(sightings, CodeMounting::Ceiling, 0.2, cam);
+    ASSERT_TRUE(fused);
+    EXPECT_LT((fused->position - marker.translation()).norm(), 0.05)
+        << fused->position.transpose() << " used " << fused->used;
+    EXPECT_NEAR(normalizeAngle(fused->yaw), 0.0, 0.02);
+}
