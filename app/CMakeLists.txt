@@ -28,6 +28,7 @@ add_library(waymark_gui STATIC
     gui/connections_dock.cpp
     gui/fleet_dock.cpp
     gui/fleet_table_model.cpp
+    gui/find_dialog.cpp
     gui/live_session.cpp
     gui/simulated_fleet.cpp
     gui/gui_main.cpp
@@ -39,7 +40,9 @@ add_library(waymark_gui STATIC
     gui/project_session.cpp
     gui/properties_dock.cpp
     gui/recent_files.cpp
+    gui/schedule_editor.cpp
     gui/topology_views.cpp
+    gui/undo_shortcuts.cpp
     gui/user_prompts.cpp
 )
 target_link_libraries(waymark_gui PUBLIC waymark_map_editor waymark_floor_stack waymark_tag_designer waymark_io waymark_model

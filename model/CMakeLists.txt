@@ -7,6 +7,7 @@ add_library(waymark_model STATIC
     doorplate_payload.cpp
     doorplate_template.cpp
     floor_import.cpp
+    field_rules.cpp
     floor_segmentation.cpp
     edge_cost_schedule.cpp
     geometry.cpp
@@ -18,6 +19,7 @@ add_library(waymark_model STATIC
     poi.cpp
     pressure_drift.cpp
     project.cpp
+    project_search.cpp
     project_validator.cpp
     result.cpp
     scan_range.cpp
@@ -32,6 +34,7 @@ add_library(waymark_model STATIC
     commands/set_placement_command.cpp
     commands/set_pressure_reference_command.cpp
     commands/set_property_command.cpp
+    commands/set_schedule_command.cpp
 )
 target_include_directories(waymark_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(waymark_model PUBLIC Qt6::Core Qt6::Gui Eigen3::Eigen)

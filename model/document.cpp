@@ -5,6 +5,7 @@
 #include "commands/set_placement_command.h"
 #include "commands/set_pressure_reference_command.h"
 #include "commands/set_property_command.h"
+#include "commands/set_schedule_command.h"
 
 #include <cmath>
 
@@ -224,6 +225,54 @@ void Document::applyPlacement(const QString& nodeId, const QString& mapId,
 void Document::applyPressureReference(const std::optional<PressureReference>& reference) {
     m_project->pressureReference = reference;
     Q_EMIT changed(Change{Change::Type::PressureReferenceChanged, ObjectKind::Floor, {}, std::nullopt, {}});
+}
+
+bool Document::setSchedule(const QString& id, std::optional<EdgeCostSchedule> schedule, const QString& what) {
+    auto& list = m_project->schedules;
+    const auto it =
+        std::find_if(list.begin(), list.end(), [&](const EdgeCostSchedule& s) { return s.id == id; });
+    std::optional<EdgeCostSchedule> before;
+    if (it != list.end())
+        before = *it;
+    if ((!before && !schedule) || (schedule && (schedule->id != id || !schedule->problem().isEmpty())))
+        return false;
+    if (before == schedule)
+        return true;
+    const int index = it != list.end() ? int(it - list.begin()) : int(list.size());
+    if (schedule) {
+        m_undoStack->push(new SetScheduleCommand(this, id, before, std::move(schedule), index, what));
+        return true;
+    }
+    // Removed: what used it runs at the nominal cost again, in the same step.
+    m_undoStack->beginMacro(QStringLiteral("Remove schedule “%1”").arg(before->name));
+    for (const LocalMap& m : std::vector<LocalMap>(m_project->maps))
+        if (m.scheduleId == id)
+            setProperty(ObjectKind::Map, m.id, Property::Schedule, QString());
+    for (const Connector& c : std::vector<Connector>(m_project->connectors))
+        if (c.scheduleId == id)
+            setProperty(ObjectKind::Connector, c.id, Property::Schedule, QString());
+    m_undoStack->push(new SetScheduleCommand(this, id, before, std::nullopt, index, what));
+    m_undoStack->endMacro();
+    return true;
+}
+
+int Document::applySchedule(const QString& id, const std::optional<EdgeCostSchedule>& s, int index) {
+    auto& list = m_project->schedules;
+    const auto it =
+        std::find_if(list.begin(), list.end(), [&](const EdgeCostSchedule& x) { return x.id == id; });
+    int at = index;
+    if (it != list.end()) {
+        at = int(it - list.begin());
+        if (s)
+            *it = *s;
+        else
+            list.erase(it);
+    } else if (s) {
+        at = std::clamp(index, 0, int(list.size()));
+        list.insert(list.begin() + at, *s);
+    }
+    Q_EMIT changed(Change{Change::Type::ScheduleChanged, ObjectKind::Connector, id, std::nullopt, {}});
+    return at;
 }
 
 } // namespace waymark

@@ -68,6 +68,11 @@ public:
     /// undo step, so that dragging a spin box is one step. Returns false when there is no such template.
     bool setDoorplateTemplate(const DoorplateTemplate& t, const QString& what = {});
     bool removeDoorplateTemplate(const QString& id);
+    /// Adds (no schedule has s.id), replaces or, with nullopt, removes the edge-cost schedule `id`; a
+    /// removed schedule is unassigned from its maps and connectors in the same step. Consecutive edits of
+    /// the same `what` ("multiplier") merge. Returns false (nothing pushed) for an unknown schedule to
+    /// remove or a schedule with a problem().
+    bool setSchedule(const QString& id, std::optional<EdgeCostSchedule> schedule, const QString& what = {});
 
     // --- Primitive mutations. Only undo commands call these; each emits changed(). ----------------
     template <class T> void insertObject(int index, T object);
@@ -78,6 +83,8 @@ public:
     /// `t` null, removes the template `id`. Returns the index it had or has.
     int applyDoorplateTemplate(const QString& id, std::optional<DoorplateTemplate> t, int index = -1);
     void applyPressureReference(const std::optional<PressureReference>& reference);
+    /// Inserts at `index` (when new), replaces or, with `s` null, removes schedule `id`; returns its index.
+    int applySchedule(const QString& id, const std::optional<EdgeCostSchedule>& s, int index = -1);
 
 Q_SIGNALS:
     void changed(const waymark::Change& change);

@@ -18,6 +18,7 @@ struct Change {
         Modified,                 ///< `property` changed
         PlacementChanged,         ///< a switching node's placement on `mapId` was added, moved or removed
         PressureReferenceChanged, ///< the project's pressure reference was set or cleared (kind Floor, no id)
+        ScheduleChanged,          ///< edge-cost schedule `id` was added, edited or removed (kind Connector)
     };
     Type type = Type::Modified;
     ObjectKind kind = ObjectKind::Poi;

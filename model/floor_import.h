@@ -28,9 +28,13 @@ struct FloorImport {
     std::optional<PressureReference> reference;
 };
 
-/// The default plan: when the project has as many floors as were detected, they are updated in order
-/// (names kept); otherwise every detected floor becomes a new floor named "Level <order>", numbered
-/// above the floors the project already has.
+/// Detected and project floors this close in elevation are the same floor (half a low storey).
+constexpr double kSameElevationM = 1.5;
+
+/// The default plan: a detected floor at the elevation of a project floor (within kSameElevationM,
+/// nearest first) updates it and keeps its name; when the project's floors have no elevations (all
+/// equal) and there are as many as were detected, they are updated in order. Every other detected floor
+/// becomes a new floor named "Level <order>", numbered on from the floors the project already has.
 FloorImport planFloorImport(const Project& project, const Segmentation& segmentation,
                             std::optional<PressureReference> reference = std::nullopt);
 

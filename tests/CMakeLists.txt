@@ -50,6 +50,8 @@ waymark_test(waymark_model_tests
     SOURCES model/geometry_test.cpp model/occupancy_grid_test.cpp model/document_test.cpp
             model/object_property_test.cpp model/project_validator_test.cpp
             model/vcard_test.cpp model/doorplate_payload_test.cpp model/doorplate_template_test.cpp
+            model/field_rules_test.cpp model/project_search_test.cpp
+            model/schedule_edit_test.cpp
     LIBS waymark_model)
 
 waymark_test(waymark_io_tests
@@ -78,7 +80,8 @@ target_compile_definitions(waymark_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:
 
 waymark_test(waymark_gui_tests WIDGETS
     SOURCES gui/main_window_test.cpp gui/editing_test.cpp gui/large_map_test.cpp gui/live_gui_test.cpp
-            gui/simulated_fleet_test.cpp gui/gui_test_helpers.cpp
+            gui/simulated_fleet_test.cpp gui/editor_faults_test.cpp gui/find_and_schedules_test.cpp
+            gui/gui_test_helpers.cpp
     LIBS waymark_gui)
 add_dependencies(waymark_gui_tests waymark-sim)
 target_compile_definitions(waymark_gui_tests PRIVATE WAYMARK_SIM_PROGRAM="$<TARGET_FILE:waymark-sim>")

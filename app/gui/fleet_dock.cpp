@@ -72,6 +72,11 @@ void FleetDock::follow(const QString& robot) {
     refresh();
 }
 
+void FleetDock::stopFollowing() {
+    m_toFollow.clear();
+    m_follow->setChecked(false);
+}
+
 void FleetDock::refresh() {
     // The selection stays on the same robot when rows come and go.
     std::optional<RobotKey> selected =

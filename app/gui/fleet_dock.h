@@ -26,6 +26,7 @@ public:
     /// Selects and follows a robot ("manufacturer/serial" or just the serial number), now or as soon as
     /// it is first heard from.
     void follow(const QString& robot);
+    void stopFollowing();
     QTableView* table() const { return m_table; }
 
 Q_SIGNALS:

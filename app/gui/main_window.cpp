@@ -3,11 +3,14 @@
 
 #include "annotations_dock.h"
 #include "autosaver.h"
+#include "find_dialog.h"
 #include "live_session.h"
 #include "maps_floors_dock.h"
 #include "project_session.h"
 #include "properties_dock.h"
 #include "recent_files.h"
+#include "schedule_editor.h"
+#include "undo_shortcuts.h"
 
 #include "widgets/map_editor/annotation_item.h"
 #include "widgets/map_editor/map_scene.h"
@@ -23,10 +26,13 @@
 #include <QMenuBar>
 #include <QMimeData>
 #include <QSettings>
+#include <QShowEvent>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QToolBar>
 #include <QUndoView>
+
+#include <algorithm>
 
 namespace waymark {
 
@@ -34,7 +40,7 @@ namespace {
 const QString kProjectFilter = QStringLiteral("Waymark projects (*.waymark)");
 const QString kMapFilter = QStringLiteral("ROS maps (*.yaml *.yml)");
 // Bumped when the set of docks changes: a layout saved by an older build is then not restored.
-constexpr int kWindowStateVersion = 2;
+constexpr int kWindowStateVersion = 3;
 } // namespace
 
 MainWindow::MainWindow(std::optional<quint16> linkPort, QWidget* parent)
@@ -82,12 +88,14 @@ MainWindow::MainWindow(std::optional<quint16> linkPort, QWidget* parent)
     resize(1400, 900);
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-    restoreState(settings.value(QStringLiteral("window/state")).toByteArray(), kWindowStateVersion);
+    m_layoutRestored =
+        restoreState(settings.value(QStringLiteral("window/state")).toByteArray(), kWindowStateVersion);
     newProject();
 }
 
 MainWindow::~MainWindow() {
     m_simulator->stop(); // its robots sign off while the link still listens
+    delete m_schedules;
     // Everything that looks at the document lets go of it before it is destroyed (the docks are
     // destroyed later, with the widget tree, and may still paint on the way).
     detachDocumentTools();
@@ -118,14 +126,12 @@ void MainWindow::createDocks() {
     m_routeDock->setObjectName(QStringLiteral("RouteDock"));
     addDockWidget(Qt::RightDockWidgetArea, m_routeDock);
     tabifyDockWidget(history, m_routeDock);
-    history->raise();
-    resizeDocks({m_mapsFloors, m_properties}, {330, 340}, Qt::Horizontal);
-    resizeDocks({m_properties, history}, {640, 160}, Qt::Vertical);
-    resizeDocks({m_mapsFloors, m_annotations}, {260, 540}, Qt::Vertical);
 
     connect(m_mapsFloors, &MapsFloorsDock::mapActivated, this, &MainWindow::openMap);
     connect(m_mapsFloors, &MapsFloorsDock::importMapRequested, this, &MainWindow::importMapInteractively);
     connect(m_annotations, &AnnotationsDock::activated, this, &MainWindow::jumpTo);
+    connect(m_properties, &PropertiesDock::editingDone, m_view,
+            [this] { m_view->setFocus(Qt::OtherFocusReason); });
 }
 
 void MainWindow::createActions() {
@@ -154,10 +160,18 @@ void MainWindow::createActions() {
     quit->setShortcut(QKeySequence::Quit);
 
     QMenu* edit = menuBar()->addMenu(QStringLiteral("&Edit"));
-    m_undo = edit->addAction(QStringLiteral("&Undo"), this, [this] { m_document->undoStack()->undo(); });
+    // What was typed into Properties and not committed is dropped first: the step is the project's.
+    m_undo = edit->addAction(QStringLiteral("&Undo"), this, [this] {
+        m_properties->revertFields();
+        m_document->undoStack()->undo();
+    });
     m_undo->setShortcut(QKeySequence::Undo);
-    m_redo = edit->addAction(QStringLiteral("&Redo"), this, [this] { m_document->undoStack()->redo(); });
+    m_redo = edit->addAction(QStringLiteral("&Redo"), this, [this] {
+        m_properties->revertFields();
+        m_document->undoStack()->redo();
+    });
     m_redo->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    new UndoShortcuts(this, m_undo, m_redo, this);
     edit->addSeparator();
     QAction* remove = edit->addAction(QStringLiteral("&Delete"), this, &MainWindow::deleteSelection);
     remove->setShortcuts({QKeySequence::Delete, QKeySequence(Qt::Key_Backspace)});
@@ -171,6 +185,9 @@ void MainWindow::createActions() {
             refs << item->ref();
         m_selection->setSelection(refs);
     });
+    edit->addSeparator();
+    QAction* find = edit->addAction(QStringLiteral("&Find Anything…"), this, &MainWindow::showFind);
+    find->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_K), QKeySequence::Find});
     selectAll->setShortcut(QKeySequence::SelectAll);
     selectAll->setShortcutContext(Qt::WidgetWithChildrenShortcut);
     m_view->addAction(selectAll);
@@ -222,6 +239,7 @@ void MainWindow::createActions() {
 
 void MainWindow::setDocument(std::unique_ptr<Document> document) {
     m_simulator->stop(); // its robots drive on the project that is being closed
+    delete m_schedules;
     detachDocumentTools();
     m_view->setMapScene(nullptr);
     m_scene.reset();
@@ -264,6 +282,34 @@ void MainWindow::setDocument(std::unique_ptr<Document> document) {
         }
     if (!project.maps.empty())
         openMap(project.maps.front().id);
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+    QMainWindow::showEvent(event);
+    if (m_layoutRestored || m_layoutApplied)
+        return;
+    m_layoutApplied = true;
+    applyDefaultLayout();
+    // Once more when the window manager has given the window its final (say, maximised) size.
+    QMetaObject::invokeMethod(
+        this, [this] { applyDefaultLayout(); }, Qt::QueuedConnection);
+}
+
+void MainWindow::applyDefaultLayout() {
+    // Proportions that hold from 1366 × 768 to 1920 × 1080: the map keeps about half the width; the
+    // Properties column is wide enough for a pose's three fields; the floors tree shows a six-floor
+    // building without scrolling where there is room; Properties and the route share the right column.
+    const int w = width();
+    const int docksHeight = std::max(300, height() - menuBar()->height() - statusBar()->height() - 40);
+    const int left = std::clamp(w * 19 / 100, 250, 400);
+    const int right = std::clamp(w * 28 / 100, 360, 500);
+    resizeDocks({m_mapsFloors, m_properties}, {left, right}, Qt::Horizontal);
+    const int rows = 14; // six floors and eight maps
+    const int rowHeight = std::max(18, m_mapsFloors->tree()->fontMetrics().height() + 6);
+    const int tree = std::min(docksHeight * 48 / 100, 70 + rows * rowHeight);
+    resizeDocks({m_mapsFloors, m_annotations}, {tree, docksHeight - tree}, Qt::Vertical);
+    const int properties = docksHeight * 42 / 100;
+    resizeDocks({m_properties, m_routeDock}, {properties, docksHeight - properties}, Qt::Vertical);
 }
 
 void MainWindow::updateTitle() {
@@ -392,11 +438,39 @@ void MainWindow::openMap(const QString& mapId) {
     });
     m_view->setMapScene(scene.get());
     m_scene = std::move(scene);
+    // Properties shows the map on screen (until an annotation is picked), never one picked before.
     m_selection->clear();
+    m_selection->setCurrent(ObjectRef{ObjectKind::Map, mapId});
     m_mapsFloors->setOpenMap(mapId);
     updateTopologyOverlay();
     updateRouteOverlays();
     updateRobots();
+}
+
+FindDialog* MainWindow::showFind() {
+    if (!m_find) {
+        m_find = new FindDialog(m_document.get(), m_live, this);
+        connect(m_find, &FindDialog::objectChosen, this, [this](const ObjectRef& ref) { jumpTo(ref); });
+        connect(m_find, &FindDialog::robotChosen, this, [this](const QString& id) {
+            for (const RobotStatus& r : m_live->robots())
+                if (r.key.toString() == id)
+                    centreOnRobot(r.key);
+        });
+    }
+    m_find->reset();
+    m_find->show();
+    m_find->raise();
+    m_find->activateWindow();
+    return m_find;
+}
+
+ScheduleEditor* MainWindow::showSchedules() {
+    if (!m_schedules)
+        m_schedules = new ScheduleEditor(m_document.get(), this);
+    m_schedules->show();
+    m_schedules->raise();
+    m_schedules->activateWindow();
+    return m_schedules;
 }
 
 void MainWindow::setTopologyVisible(bool visible) {

@@ -24,6 +24,7 @@ namespace waymark {
 class AnnotationsDock;
 class Autosaver;
 class ConnectionsDock;
+class FindDialog;
 class FleetDock;
 class FloorStackView;
 class LiveSession;
@@ -35,6 +36,7 @@ class MapView;
 class MapsFloorsDock;
 class PropertiesDock;
 class RecentFiles;
+class ScheduleEditor;
 class ToolManager;
 
 /// The editor window: one local map in the centre, docks for maps and floors, annotations, properties
@@ -64,6 +66,10 @@ public:
     void setColorScheme(ColorScheme scheme);
     /// Shows an object: opens its map, selects it, centres the view on it.
     void jumpTo(const ObjectRef& ref, const QString& preferredMapId = {});
+    /// "Find anything" (Ctrl+K): opens the search over the project and the robots.
+    FindDialog* showFind();
+    /// The edge-cost schedule editor (Project → Edge-Cost Schedules…).
+    ScheduleEditor* showSchedules();
 
     Document* document() const { return m_document.get(); }
     MapView* mapView() const { return m_view; }
@@ -91,11 +97,14 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 
 private:
     void createActions();
+    /// Dock sizes for the window's size (when no saved layout was restored).
+    void applyDefaultLayout();
     void createDocks();
     void setDocument(std::unique_ptr<Document> document);
     void updateTitle();
@@ -111,8 +120,12 @@ private:
     void showLeg(const QString& mapId, const QVector<QPointF>& path);
     void createLiveDocks(std::optional<quint16> linkPort);
     void updateRobots();
-    void centreOnRobot(const RobotKey& robot);
+    /// Opens the robot's map and centres it; `showMap` also switches to the Map tab.
+    void centreOnRobot(const RobotKey& robot, bool showMap = true);
     void askWhereToSend(const RobotKey& robot);
+    /// The context menu of a robot on the map: follow it, send it to a POI, its details.
+    void showRobotMenu(const QString& robotId, const QPoint& globalPos);
+    void showRobotDetails(const RobotKey& robot);
     QString lastDirectory() const;
     void rememberDirectory(const QString& file);
 
@@ -128,6 +141,8 @@ private:
     RoutePanel* m_routePanel = nullptr;
     QDockWidget* m_routeDock = nullptr;
     QPointer<QWidget> m_doorplates;
+    QPointer<FindDialog> m_find;
+    QPointer<ScheduleEditor> m_schedules;
     LiveSession* m_live = nullptr;
     FleetDock* m_fleetDock = nullptr;
     ConnectionsDock* m_connectionsDock = nullptr;
@@ -146,6 +161,8 @@ private:
     QAction* m_redo = nullptr;
     QAction* m_topologyToggle = nullptr;
     ColorScheme m_scheme = ColorScheme::Map;
+    bool m_layoutRestored = false;
+    bool m_layoutApplied = false;
 };
 
 } // namespace waymark

@@ -16,12 +16,17 @@
 #include <QAction>
 #include <QDateTime>
 #include <QInputDialog>
+#include <QMenu>
+#include <QMessageBox>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTableView>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace waymark {
 
@@ -35,6 +40,11 @@ RobotLook lookOf(const RobotStatus& r, Liveness liveness) {
     if (liveness == Liveness::Stale)
         return RobotLook::Stale;
     return r.hasFatalError() ? RobotLook::Fatal : RobotLook::Normal;
+}
+
+/// Window managers cut a title that is wider than its small dialog ("Simula…obots").
+void wideEnoughForTitle(QDialog& dialog) {
+    dialog.setMinimumWidth(std::max(320, dialog.fontMetrics().horizontalAdvance(dialog.windowTitle()) + 160));
 }
 
 } // namespace
@@ -51,14 +61,17 @@ void MainWindow::createLiveDocks(std::optional<quint16> linkPort) {
         statusBar()->showMessage(QStringLiteral("Live link: %1").arg(s->message), 10000);
     m_fleetDock = new FleetDock(m_live, this);
     m_connectionsDock = new ConnectionsDock(m_live, this);
-    addDockWidget(Qt::BottomDockWidgetArea, m_fleetDock);
-    addDockWidget(Qt::BottomDockWidgetArea, m_connectionsDock);
+    // Beside the route and the history rather than under the map: an empty fleet costs no height.
+    addDockWidget(Qt::RightDockWidgetArea, m_fleetDock);
+    addDockWidget(Qt::RightDockWidgetArea, m_connectionsDock);
+    tabifyDockWidget(m_routeDock, m_fleetDock);
     tabifyDockWidget(m_fleetDock, m_connectionsDock);
-    m_fleetDock->raise();
-    resizeDocks({m_fleetDock}, {190}, Qt::Vertical);
+    m_routeDock->raise();
     connect(m_live, &LiveSession::fleetUpdated, this, &MainWindow::updateRobots);
-    connect(m_fleetDock, &FleetDock::robotActivated, this, &MainWindow::centreOnRobot);
+    connect(m_fleetDock, &FleetDock::robotActivated, this,
+            [this](const RobotKey& key) { centreOnRobot(key); });
     connect(m_fleetDock, &FleetDock::sendToPoiRequested, this, &MainWindow::askWhereToSend);
+    connect(m_view, &MapView::robotMenuRequested, this, &MainWindow::showRobotMenu);
 
     m_simulator = new SimulatedFleet(this);
     m_simulateAction = new QAction(QStringLiteral("Simulated Robots…"), this);
@@ -73,12 +86,15 @@ void MainWindow::createLiveDocks(std::optional<quint16> linkPort) {
         }
         m_simulateAction->setChecked(false); // until the simulator runs
         QSettings settings;
-        bool ok = false;
-        const int robots = QInputDialog::getInt(
-            this, QStringLiteral("Simulated robots"), QStringLiteral("How many robots:"),
-            settings.value(QStringLiteral("live/simulatedRobots"), 6).toInt(), 1, 500, 1, &ok);
-        if (!ok)
+        QInputDialog dialog(this);
+        dialog.setWindowTitle(QStringLiteral("Simulated robots"));
+        dialog.setLabelText(QStringLiteral("How many robots:"));
+        dialog.setIntRange(1, 500);
+        dialog.setIntValue(settings.value(QStringLiteral("live/simulatedRobots"), 6).toInt());
+        wideEnoughForTitle(dialog);
+        if (dialog.exec() != QDialog::Accepted)
             return;
+        const int robots = dialog.intValue();
         settings.setValue(QStringLiteral("live/simulatedRobots"), robots);
         startSimulatedRobots(robots);
     });
@@ -141,8 +157,9 @@ void MainWindow::updateRobots() {
     }
     if (m_scene)
         m_scene->setRobots(std::move(markers));
+    // Following keeps the map centred but never takes the user off the tab they chose.
     if (const auto followed = m_fleetDock->followed())
-        centreOnRobot(*followed);
+        centreOnRobot(*followed, false);
     // The 3D view redraws slowly on a software renderer: robots move there at 5 Hz, and only when shown.
     const qint64 now = fleet.now();
     if (m_floorStack && m_floorStack->isVisible() && now - m_lastStackRobotsMs >= 200) {
@@ -151,7 +168,7 @@ void MainWindow::updateRobots() {
     }
 }
 
-void MainWindow::centreOnRobot(const RobotKey& key) {
+void MainWindow::centreOnRobot(const RobotKey& key, bool showMap) {
     const auto robot = m_live->fleet().robot(key);
     if (!robot || !robot->position)
         return;
@@ -165,9 +182,58 @@ void MainWindow::centreOnRobot(const RobotKey& key) {
         openMap(robot->position->mapId);
         updateRobots();
     }
-    if (m_centralTabs->currentIndex() != 0)
+    if (showMap && m_centralTabs->currentIndex() != 0)
         m_centralTabs->setCurrentIndex(0);
     m_view->centerOnMapPoint({robot->position->x, robot->position->y});
+}
+
+void MainWindow::showRobotMenu(const QString& robotId, const QPoint& globalPos) {
+    std::optional<RobotKey> key;
+    for (const RobotStatus& r : m_live->robots())
+        if (r.key.toString() == robotId)
+            key = r.key;
+    if (!key)
+        return;
+    QMenu menu(this);
+    QAction* follow = menu.addAction(QStringLiteral("Follow %1").arg(robotId));
+    follow->setCheckable(true);
+    follow->setChecked(m_fleetDock->followed() == key);
+    connect(follow, &QAction::toggled, this, [this, robotId](bool on) {
+        if (on)
+            m_fleetDock->follow(robotId);
+        else
+            m_fleetDock->stopFollowing();
+    });
+    menu.addAction(QStringLiteral("Send %1 to a POI…").arg(robotId), this,
+                   [this, k = *key] { askWhereToSend(k); });
+    menu.addSeparator();
+    menu.addAction(QStringLiteral("Details of %1…").arg(robotId), this,
+                   [this, k = *key] { showRobotDetails(k); });
+    menu.exec(globalPos);
+}
+
+void MainWindow::showRobotDetails(const RobotKey& key) {
+    // What the Fleet dock's row says, one line per column, in a window that stays open beside the map.
+    const QAbstractItemModel* table = m_fleetDock->table()->model();
+    QStringList lines;
+    for (int row = 0; row < table->rowCount(); ++row) {
+        if (table->index(row, 0).data().toString() != key.toString())
+            continue;
+        for (int column = 0; column < table->columnCount(); ++column)
+            lines << QStringLiteral("%1: %2").arg(table->headerData(column, Qt::Horizontal).toString(),
+                                                  table->index(row, column).data().toString());
+    }
+    if (const auto robot = m_live->fleet().robot(key); robot && robot->position)
+        lines << QStringLiteral("Pose: x %1 m, y %2 m, heading %3°")
+                     .arg(robot->position->x, 0, 'f', 2)
+                     .arg(robot->position->y, 0, 'f', 2)
+                     .arg(robot->position->theta * 180 / std::numbers::pi, 0, 'f', 0);
+    auto* box = new QMessageBox(QMessageBox::Information, key.toString(), lines.join(QLatin1Char('\n')),
+                                QMessageBox::Close, this);
+    box->setObjectName(QStringLiteral("RobotDetails"));
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setModal(false);
+    box->show();
 }
 
 void MainWindow::askWhereToSend(const RobotKey& robot) {
@@ -175,11 +241,14 @@ void MainWindow::askWhereToSend(const RobotKey& robot) {
     for (const Poi& p : m_document->project().pois)
         names << p.name;
     names.sort(Qt::CaseInsensitive);
-    bool ok = false;
-    const QString name = QInputDialog::getItem(this, QStringLiteral("Send %1").arg(robot.toString()),
-                                               QStringLiteral("Destination:"), names, 0, false, &ok);
-    if (ok)
-        if (const Poi* poi = m_document->project().poiByName(name))
+    QInputDialog dialog(this);
+    dialog.setWindowTitle(QStringLiteral("Send %1").arg(robot.toString()));
+    dialog.setLabelText(QStringLiteral("Destination:"));
+    dialog.setComboBoxItems(names);
+    dialog.setComboBoxEditable(false);
+    wideEnoughForTitle(dialog);
+    if (dialog.exec() == QDialog::Accepted)
+        if (const Poi* poi = m_document->project().poiByName(dialog.textValue()))
             sendRobotTo(robot, poi->id);
 }
 

@@ -2,6 +2,7 @@
 // route panel, the 3D floor stack, floors from a pressure log, map alignment and the doorplates.
 #include "annotations_dock.h"
 #include "connections_dock.h"
+#include "find_dialog.h"
 #include "fleet_dock.h"
 #include "main_window.h"
 #include "topology_views.h"
@@ -39,6 +40,7 @@ void MainWindow::createProjectMenu() {
                            .arg(result.problems.size());
         statusBar()->showMessage(message, 8000);
     });
+    menu->addAction(QStringLiteral("Edge-Cost &Schedules…"), this, &MainWindow::showSchedules);
     menu->addSeparator();
     menu->addAction(QStringLiteral("&Doorplates and Ceiling Markers…"), this, [this] {
         if (m_doorplates) {
@@ -72,6 +74,7 @@ void MainWindow::createProjectMenu() {
 void MainWindow::detachDocumentTools() {
     // The designer, the floor stack and the route panel hold the document: they go before it.
     delete m_doorplates;
+    delete m_find;
     if (m_floorStack) {
         m_centralTabs->blockSignals(true);
         const bool shown = m_centralTabs->currentIndex() == 1;

@@ -12,7 +12,8 @@ QDoubleSpinBox* spinBox(const QString& suffix, double range, int decimals, QWidg
     auto* box = new QDoubleSpinBox(parent);
     box->setRange(-range, range);
     box->setDecimals(decimals);
-    box->setMinimumWidth(60);
+    // Room for a value such as "-123.456°" and the arrows: a third field is never cut.
+    box->setMinimumWidth(box->fontMetrics().horizontalAdvance(QStringLiteral("-123.456°")) + 30);
     box->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
     box->setSuffix(suffix);
     box->setKeyboardTracking(false);

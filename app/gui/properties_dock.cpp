@@ -2,10 +2,15 @@
 
 #include "pose_editor.h"
 
+#include "model/field_rules.h"
+
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -65,8 +70,10 @@ void PropertiesDock::onDocumentChanged(const Change& change) {
         return;
     const bool aboutShown = change.kind == m_shown->kind && change.id == m_shown->id;
     // Choices in the combo boxes (floors, maps) and the placement list change the form itself.
-    const bool listsChanged = (change.kind == ObjectKind::Floor || change.kind == ObjectKind::Map) &&
-                              (change.type != Change::Type::Modified || change.property == Property::Name);
+    const bool listsChanged =
+        ((change.kind == ObjectKind::Floor || change.kind == ObjectKind::Map) &&
+         (change.type != Change::Type::Modified || change.property == Property::Name)) ||
+        change.type == Change::Type::ScheduleChanged;
     if ((aboutShown && change.type == Change::Type::PlacementChanged) || listsChanged)
         rebuild();
     else if (aboutShown)
@@ -104,6 +111,7 @@ void PropertiesDock::rebuild() {
     auto* formHolder = new QWidget;
     auto* form = new QFormLayout(formHolder);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows); // a narrow dock puts a field under its label
     for (Property p : propertiesOf(m_shown->kind))
         if (QWidget* e = createEditor(p)) {
             m_editors.insert(int(p), e);
@@ -115,13 +123,21 @@ void PropertiesDock::rebuild() {
         const SwitchingNode* node = project->find<SwitchingNode>(m_shown->id);
         auto* box = new QGroupBox(QStringLiteral("Placements (pose of the tag on each map)"));
         auto* placements = new QFormLayout(box);
+        placements->setRowWrapPolicy(QFormLayout::WrapLongRows);
         for (auto it = node->placements.begin(); it != node->placements.end(); ++it) {
             auto* editor = new PoseEditor;
             const QString mapId = it.key();
             editor->setObjectName(QStringLiteral("placement:") + mapId);
-            connect(editor, &PoseEditor::edited, this, [this, mapId](const Pose2D& pose) {
-                if (m_document && m_shown)
+            connect(editor, &PoseEditor::edited, this, [this, mapId, editor](const Pose2D& pose) {
+                if (!m_document || !m_shown)
+                    return;
+                const auto problem = placementProblem(m_document->project(), mapId, pose);
+                markProblem(editor, problem);
+                m_message->setText(problem.value_or(QString()));
+                if (!problem)
                     m_document->setPlacement(m_shown->id, mapId, pose);
+                else if (const SwitchingNode* node = m_document->project().find<SwitchingNode>(m_shown->id))
+                    editor->setPose(node->placements.value(mapId));
             });
             m_placementEditors.insert(mapId, editor);
             const LocalMap* map = project->find<LocalMap>(mapId);
@@ -152,9 +168,16 @@ QWidget* PropertiesDock::createEditor(Property property) {
                 commit(property, line->text());
             }
         });
+        // A refused value stays in the field, framed, until it is put right.
+        connect(line, &QLineEdit::textEdited, this, [this, property, line](const QString& text) {
+            if (line->property("invalid").toBool() && m_document && m_shown)
+                markProblem(line,
+                            fieldProblem(m_document->project(), m_shown->kind, m_shown->id, property, text));
+        });
         editor = line;
     } else if (property == Property::Category || property == Property::ConnectorKind ||
-               property == Property::FloorId || property == Property::MapId) {
+               property == Property::FloorId || property == Property::MapId ||
+               property == Property::Schedule) {
         auto* combo = new QComboBox;
         if (property == Property::Category) {
             for (const QString& c : poiCategoryNames())
@@ -166,6 +189,11 @@ QWidget* PropertiesDock::createEditor(Property property) {
             combo->addItem(QStringLiteral("— not assigned —"), QString());
             for (const Floor* f : project.floorsByOrder())
                 combo->addItem(f->name, f->id);
+        } else if (property == Property::Schedule) {
+            combo->addItem(QStringLiteral("— none (nominal cost) —"), QString());
+            for (const EdgeCostSchedule& s : project.schedules)
+                combo->addItem(s.name, s.id);
+            combo->setToolTip(QStringLiteral("Project → Edge-Cost Schedules… edits the schedules"));
         } else {
             for (const LocalMap& m : project.maps)
                 combo->addItem(m.name, m.id);
@@ -251,8 +279,19 @@ void PropertiesDock::showValue(Property property, const QVariant& value) {
         return;
     const QSignalBlocker block(editor);
     if (auto* line = qobject_cast<QLineEdit*>(editor)) {
-        const QString text = property == Property::NodeIds ? value.toStringList().join(QStringLiteral(", "))
-                                                           : value.toString();
+        if (line->property("invalid").toBool())
+            return; // the refused text stays for the user to put right (Escape or undo drop it)
+        QString text = property == Property::NodeIds ? value.toStringList().join(QStringLiteral(", "))
+                                                     : value.toString();
+        if (property == Property::SourcePath) {
+            // Shown from the project's folder (what the file stores), the whole path in the tooltip.
+            line->setToolTip(text);
+            if (m_document && !m_document->filePath().isEmpty()) {
+                const QString relative = QFileInfo(m_document->filePath()).dir().relativeFilePath(text);
+                if (!relative.startsWith(QStringLiteral("../../")))
+                    text = relative;
+            }
+        }
         if (line->text() != text)
             line->setText(text);
         line->setModified(false);
@@ -267,10 +306,61 @@ void PropertiesDock::showValue(Property property, const QVariant& value) {
     }
 }
 
+void PropertiesDock::revertFields() {
+    for (QWidget* editor : std::as_const(m_editors))
+        markProblem(editor, std::nullopt);
+    for (PoseEditor* editor : std::as_const(m_placementEditors))
+        markProblem(editor, std::nullopt);
+    if (m_message)
+        m_message->clear();
+    refreshValues();
+}
+
+void PropertiesDock::keyPressEvent(QKeyEvent* event) {
+    // Fields leave Enter and Escape to their parents once they have taken them (committed the value).
+    switch (event->key()) {
+    case Qt::Key_Escape:
+        revertFields();
+        [[fallthrough]];
+    case Qt::Key_Return:
+    case Qt::Key_Enter:
+        event->accept();
+        Q_EMIT editingDone();
+        return;
+    default:
+        QDockWidget::keyPressEvent(event);
+    }
+}
+
+void PropertiesDock::markProblem(QWidget* editor, const std::optional<QString>& problem) {
+    if (!editor || editor->property("invalid").toBool() == problem.has_value()) {
+        if (editor && problem)
+            editor->setToolTip(*problem);
+        return;
+    }
+    editor->setProperty("invalid", problem.has_value());
+    editor->setToolTip(problem.value_or(QString()));
+    editor->setStyleSheet(problem ? QStringLiteral("QLineEdit, QAbstractSpinBox { border: 2px solid #d02020; "
+                                                   "border-radius: 3px; background: #fff0f0; color: black; }")
+                                  : QString());
+}
+
 void PropertiesDock::commit(Property property, const QVariant& value) {
     if (!m_document || !m_shown)
         return;
     const ObjectRef shown = *m_shown;
+    QWidget* editor = m_editors.value(int(property));
+    if (const auto problem = fieldProblem(m_document->project(), shown.kind, shown.id, property, value)) {
+        markProblem(editor, problem);
+        if (m_message)
+            m_message->setText(*problem);
+        // A line keeps the refused text to be put right; a pose goes back to where the object is.
+        if (!qobject_cast<QLineEdit*>(editor))
+            if (const auto current = readProperty(m_document->project(), shown.kind, shown.id, property))
+                showValue(property, *current);
+        return;
+    }
+    markProblem(editor, std::nullopt);
     const bool ok = m_document->setProperty(shown.kind, shown.id, property, value);
     if (m_message)
         m_message->setText(ok ? QString()

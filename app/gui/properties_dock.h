@@ -27,6 +27,15 @@ public:
     /// The editor of a property of the shown object, if there is one (tests drive it).
     QWidget* editor(Property property) const { return m_editors.value(int(property)); }
     PoseEditor* placementEditor(const QString& mapId) const { return m_placementEditors.value(mapId); }
+    /// Drops what was typed and not yet committed: every field shows the project's value again.
+    void revertFields();
+
+Q_SIGNALS:
+    /// Enter or Escape in a field: the keys go back to the map (single-key tools are not typed here).
+    void editingDone();
+
+protected:
+    void keyPressEvent(QKeyEvent* event) override;
 
 private:
     void rebuild();
@@ -35,6 +44,8 @@ private:
     QWidget* createEditor(Property property);
     void showValue(Property property, const QVariant& value);
     void commit(Property property, const QVariant& value);
+    /// A red frame and the reason as the tooltip, or neither.
+    void markProblem(QWidget* editor, const std::optional<QString>& problem);
 
     Document* m_document = nullptr;
     SelectionModel* m_selection;

@@ -81,4 +81,19 @@ bool EditDoorplateTemplateCommand::mergeWith(const QUndoCommand* other) {
     return true;
 }
 
+bool isDoorplateTemplateStep(const QUndoCommand* command) {
+    if (!command)
+        return false;
+    if (dynamic_cast<const AddDoorplateTemplateCommand*>(command) ||
+        dynamic_cast<const RemoveDoorplateTemplateCommand*>(command) ||
+        dynamic_cast<const EditDoorplateTemplateCommand*>(command))
+        return true;
+    if (command->childCount() == 0)
+        return false;
+    for (int i = 0; i < command->childCount(); ++i)
+        if (!isDoorplateTemplateStep(command->child(i)))
+            return false;
+    return true;
+}
+
 } // namespace waymark

@@ -57,4 +57,8 @@ private:
     QString m_what;
 };
 
+/// Whether an undo step only changes doorplate templates (one of the commands above, or a macro of
+/// them): what the doorplate designer's own undo may take back.
+bool isDoorplateTemplateStep(const QUndoCommand* command);
+
 } // namespace waymark

@@ -14,11 +14,16 @@
 #include <QTest>
 
 #include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
 #include <vtkCoordinate.h>
 #include <vtkMatrix4x4.h>
 #include <vtkPropCollection.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkStdString.h>
+#include <vtkTextProperty.h>
+#include <vtkTextRenderer.h>
 
 #include <gtest/gtest.h>
 
@@ -202,6 +207,82 @@ TEST(FloorStackView, DraggingRendersAtHalfSizeWithoutMarkerNames) {
     QTest::mouseRelease(gl, Qt::LeftButton, {}, centre + QPoint(80, 30));
     EXPECT_FALSE(s.view.glWidget()->isInteracting());
     EXPECT_EQ(s.view.glWidget()->renderWindow()->GetSize()[0], fullWidth);
-    EXPECT_EQ(visibleLabels(), still);
+    // The names are back; how many fit without covering each other depends on the new view.
     EXPECT_GT(still, 20);
+    EXPECT_GT(visibleLabels(), 20);
+}
+
+namespace {
+
+struct ShownLabel {
+    QString text;
+    QRectF rect; ///< display pixels, as drawn
+};
+
+/// Every text label VTK draws in the view, with its rectangle worked out from VTK itself: the anchor
+/// projected by the renderer, the display offset, the text's size from VTK's own text renderer and the
+/// justification.
+std::vector<ShownLabel> shownLabels(vtkRenderer* renderer) {
+    std::vector<ShownLabel> out;
+    vtkPropCollection* props = renderer->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* prop = props->GetNextProp()) {
+        auto* label = vtkBillboardTextActor3D::SafeDownCast(prop);
+        if (!label || !label->GetVisibility() || !label->GetInput())
+            continue;
+        double p[3];
+        label->GetPosition(p);
+        renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
+        renderer->WorldToDisplay();
+        double d[3];
+        renderer->GetDisplayPoint(d);
+        int bbox[4];
+        vtkTextRenderer::GetInstance()->GetBoundingBox(label->GetTextProperty(),
+                                                       vtkStdString(label->GetInput()), bbox,
+                                                       renderer->GetRenderWindow()->GetDPI());
+        const double w = bbox[1] - bbox[0] + 1, h = bbox[3] - bbox[2] + 1;
+        double x = d[0] + label->GetDisplayOffset()[0], y = d[1] + label->GetDisplayOffset()[1];
+        if (label->GetTextProperty()->GetJustification() == VTK_TEXT_CENTERED)
+            x -= w / 2;
+        out.push_back({QString::fromUtf8(label->GetInput()), QRectF(x, y, w, h)});
+    }
+    return out;
+}
+
+} // namespace
+
+// Issue 14, fault 7: labels never pile up — none covers another, every floor is named, robots are named
+// above the POIs around them.
+TEST(FloorStackView, LabelsDoNotOverlapEveryFloorAndRobotIsNamed) {
+    Shown s;
+    // Robots standing at POIs, where the labels crowd most.
+    std::vector<StackRobot> robots;
+    for (const Poi& poi : s.doc->project().pois)
+        robots.push_back({QStringLiteral("sim/") + poi.id, QStringLiteral("robot ") + poi.id, poi.mapId,
+                          poi.pose, true, false});
+    s.view.setRobots(robots);
+    for (const CameraPreset preset : {CameraPreset::Isometric, CameraPreset::Side, CameraPreset::Top}) {
+        s.view.setCamera(preset);
+        const QImage image = s.grab();
+        test::saveScreenshot(image, QStringLiteral("floor_stack_labels_%1.png").arg(toString(preset)));
+        const auto labels = shownLabels(s.view.glWidget()->renderer());
+        for (std::size_t i = 0; i < labels.size(); ++i)
+            for (std::size_t j = i + 1; j < labels.size(); ++j) {
+                const QRectF overlap = labels[i].rect.intersected(labels[j].rect);
+                EXPECT_TRUE(overlap.isEmpty() || overlap.width() * overlap.height() < 4)
+                    << toString(preset).toStdString() << ": “" << labels[i].text.toStdString() << "” and “"
+                    << labels[j].text.toStdString() << "”";
+            }
+        for (const Floor& f : s.doc->project().floors)
+            EXPECT_TRUE(std::any_of(
+                labels.begin(), labels.end(),
+                [&](const ShownLabel& l) { return l.text.startsWith(f.name + QStringLiteral(" ·")); }))
+                << toString(preset).toStdString() << ": no label for " << f.name.toStdString();
+        if (preset == CameraPreset::Side) // seen edge-on, the floors' robots stand in one line
+            continue;
+        for (const StackRobot& r : robots)
+            EXPECT_TRUE(std::any_of(labels.begin(), labels.end(),
+                                    [&](const ShownLabel& l) { return l.text == r.label; }))
+                << toString(preset).toStdString() << ": " << r.label.toStdString() << " hidden";
+    }
 }

@@ -7,11 +7,17 @@
 #include "io/live/link_client.h"
 #include "io/live/vda5050_order.h"
 #include "widgets/map_editor/map_scene.h"
+#include "widgets/map_editor/map_view.h"
 #include "widgets/map_editor/robot_layer_item.h"
 
+#include <QMenu>
+#include <QMessageBox>
 #include <QSignalSpy>
+#include <QTabBar>
+#include <QTabWidget>
 #include <QTableView>
 #include <QTest>
+#include <QTimer>
 
 #include <gtest/gtest.h>
 
@@ -176,4 +182,70 @@ TEST_F(LiveGuiTest, SendingARobotToAPoiSendsTheRouteAsAnOrder) {
     EXPECT_NEAR(*order.nodes.back().position->theta, goal->pose.theta, 1e-9);
     EXPECT_FALSE(order.nodes.front().position->theta);
     EXPECT_EQ(order.edges.size(), order.nodes.size() - 1);
+}
+
+// Issue 14, fault 4: following a robot keeps the map centred, and the Floor stack tab still opens.
+TEST_F(LiveGuiTest, FollowingARobotLeavesTheFloorStackTabClickable) {
+    robot->send(QStringLiteral("uagv/v2/sim/r1/state"), encodeState(robotOn("waiting", 2, 2)));
+    ASSERT_TRUE(waitFor([&] { return window->mapScene()->robot(QStringLiteral("sim/r1")) != nullptr; }));
+    window->fleetDock()->follow(QStringLiteral("r1"));
+    ASSERT_TRUE(window->fleetDock()->followed());
+    auto* tabs = qobject_cast<QTabWidget*>(window->centralWidget());
+    ASSERT_TRUE(tabs);
+    QTest::mouseClick(tabs->tabBar(), Qt::LeftButton, {}, tabs->tabBar()->tabRect(1).center());
+    ASSERT_EQ(tabs->currentIndex(), 1);
+    // The robot drives on, across to another map: the user stays on the floor stack.
+    for (int i = 1; i <= 5; ++i) {
+        robot->send(
+            QStringLiteral("uagv/v2/sim/r1/state"),
+            encodeState(robotOn(i < 5 ? "waiting" : "offices", 2 + i * 0.2, 2, std::uint64_t(i + 1))));
+        QTest::qWait(80);
+    }
+    ASSERT_TRUE(waitFor([&] { return window->mapScene()->mapId() == QStringLiteral("offices"); }));
+    EXPECT_EQ(tabs->currentIndex(), 1);
+}
+
+// Issue 14, fault 6: a robot on the map has a context menu: follow, send to a POI, details.
+TEST_F(LiveGuiTest, ARobotOnTheMapHasAContextMenu) {
+    const Poi* waiting = window->document()->project().poiByName(QStringLiteral("Waiting Room"));
+    robot->send(QStringLiteral("uagv/v2/sim/r1/state"),
+                encodeState(robotOn("waiting", waiting->pose.x + 1.5, waiting->pose.y)));
+    ASSERT_TRUE(waitFor([&] { return window->mapScene()->robot(QStringLiteral("sim/r1")) != nullptr; }));
+    QWidget* viewport = window->mapView()->viewport();
+    const QPoint at = viewPointOf(*window, {waiting->pose.x + 1.5, waiting->pose.y}) + QPoint(4, -3);
+    QStringList entries;
+    const auto rightClickAndChoose = [&](const QString& choice) {
+        entries.clear();
+        QTimer poll;
+        QObject::connect(&poll, &QTimer::timeout, [&] {
+            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+            if (!menu)
+                return;
+            poll.stop();
+            for (QAction* a : menu->actions())
+                if (!a->isSeparator())
+                    entries << a->text();
+            for (QAction* a : menu->actions())
+                if (a->text().startsWith(choice))
+                    a->trigger();
+            menu->close();
+        });
+        poll.start(20);
+        QContextMenuEvent event(QContextMenuEvent::Mouse, at, viewport->mapToGlobal(at));
+        QApplication::sendEvent(viewport, &event);
+        QApplication::processEvents();
+    };
+    rightClickAndChoose(QStringLiteral("Follow"));
+    EXPECT_EQ(entries, (QStringList{QStringLiteral("Follow sim/r1"), QStringLiteral("Send sim/r1 to a POI…"),
+                                    QStringLiteral("Details of sim/r1…")}));
+    const auto followed = window->fleetDock()->followed();
+    ASSERT_TRUE(followed);
+    EXPECT_EQ(followed->toString(), QStringLiteral("sim/r1"));
+
+    rightClickAndChoose(QStringLiteral("Details"));
+    auto* details = window->findChild<QMessageBox*>(QStringLiteral("RobotDetails"));
+    ASSERT_TRUE(details);
+    EXPECT_TRUE(details->text().contains(QStringLiteral("Waiting Room"))) << details->text().toStdString();
+    EXPECT_TRUE(details->text().contains(QStringLiteral("64 %"))) << details->text().toStdString();
+    details->close();
 }

@@ -10,6 +10,7 @@
 #include "widgets/tag_designer/tag_designer.h"
 #include "widgets/tag_designer/template_editor.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -255,4 +256,29 @@ TEST(TagDesigner, ExportsThePdfTheCommandLineWrites) {
     EXPECT_NEAR(designer.preview()->contentMm().height(), 215.9, 0.1);
     designer.preview()->setZoom(0.5);
     keepScreenshot(designer.preview()->grab().toImage(), QStringLiteral("tag_designer_sheet.png"));
+}
+
+// Issue 14 (minor): the designer's undo takes back template edits, never a project edit made elsewhere.
+TEST(TagDesigner, ItsUndoTakesBackTemplateEditsOnly) {
+    auto doc = demoDocument();
+    TagDesigner designer(doc.get());
+    designer.show();
+    ASSERT_TRUE(settle(designer));
+    QAction* undo = nullptr;
+    for (QAction* a : designer.actions())
+        if (a->shortcut() == QKeySequence(QKeySequence::Undo))
+            undo = a;
+    ASSERT_TRUE(undo);
+    doc->setProperty(ObjectKind::Poi, doc->project().pois.front().id, Property::Name,
+                     QStringLiteral("Renamed"));
+    EXPECT_FALSE(undo->isEnabled()) << undo->text().toStdString();
+    auto* width =
+        qobject_cast<QDoubleSpinBox*>(designer.templateEditor()->field(QStringLiteral("code width")));
+    width->setValue(38.0);
+    ASSERT_TRUE(undo->isEnabled());
+    EXPECT_TRUE(undo->text().startsWith(QStringLiteral("Undo "))) << undo->text().toStdString();
+    undo->trigger();
+    EXPECT_TRUE(doc->project().doorplateTemplates.empty());
+    EXPECT_EQ(doc->project().pois.front().name, QStringLiteral("Renamed"));
+    EXPECT_FALSE(undo->isEnabled());
 }

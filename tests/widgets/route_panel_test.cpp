@@ -68,7 +68,7 @@ TEST(RoutePanel, ListsTheLegsOfTheRoute) {
     EXPECT_EQ(f.column(2).first(), QStringLiteral("Intensive Care Station → ICU / Waiting Room"));
     EXPECT_TRUE(f.column(3).first().endsWith(QStringLiteral(" m")));
     const auto* summary = f.panel.findChild<QLabel*>(QStringLiteral("summary"));
-    EXPECT_TRUE(summary->text().contains(QStringLiteral("3 switching node(s), 4 map(s)")))
+    EXPECT_TRUE(summary->text().contains(QStringLiteral("3 switching nodes, 4 maps")))
         << summary->text().toStdString();
     QTest::qWait(50);
     screenshot(f.panel, "route_panel_ics_ama.png");

@@ -16,6 +16,7 @@ set(WAYMARK_VTK_TARGETS
 
 add_library(waymark_floor_scene STATIC
     floor_stack_scene.cpp
+    label_declutter.cpp
     map_texture.cpp
     stack_image.cpp
     stack_layout.cpp

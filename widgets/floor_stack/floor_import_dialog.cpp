@@ -29,7 +29,15 @@ QLineEdit* fileRow(QFormLayout* form, const QString& label, QWidget* parent,
                    const std::function<void(QString)>& load) {
     auto* row = new QHBoxLayout;
     auto* edit = new QLineEdit(parent);
-    edit->setReadOnly(true);
+    edit->setPlaceholderText(QObject::tr("type or paste a path, or browse"));
+    edit->setClearButtonEnabled(true);
+    // A typed or pasted path is read when the user is done with it (Enter or leaving the field).
+    QObject::connect(edit, &QLineEdit::editingFinished, parent, [edit, load] {
+        if (edit->isModified() && !edit->text().trimmed().isEmpty()) {
+            edit->setModified(false);
+            load(edit->text().trimmed());
+        }
+    });
     auto* browse = new QPushButton(QObject::tr("Browse…"), parent);
     QObject::connect(browse, &QPushButton::clicked, parent, [parent, load] {
         const QString path =
@@ -81,7 +89,7 @@ FloorImportDialog::FloorImportDialog(Document* document, QWidget* parent)
     form->addRow(tr("Method"), params);
 
     m_plot = new PressurePlot(this);
-    m_plot->setMinimumSize(720, 420);
+    m_plot->setMinimumSize(720, 440);
     m_table = new QTableWidget(0, ColumnCount, this);
     m_table->setHorizontalHeaderLabels({tr("Order"), tr("Mean (hPa)"), tr("Elevation (m)"), tr("Time (min)"),
                                         tr("Floor in the project"), tr("Name")});
@@ -225,16 +233,24 @@ void FloorImportDialog::fillTable() {
             m_table->setItem(row, column, item);
         };
         cell(Order, QString::number(f.order));
+        m_table->item(row, Order)->setBackground(PressurePlot::floorColor(f.order).lighter(170));
+        m_table->item(row, Order)->setToolTip(tr("The floor's colour in the plot"));
         cell(Mean, QString::number(f.meanHpa, 'f', 3));
         cell(Elevation, QString::number(f.elevationM, 'f', 2));
         cell(Time, QString::number(f.durationS / 60.0, 'f', 1));
         auto* target = new QComboBox(m_table);
         target->addItem(tr("New floor"), QString());
         for (const Floor* floor : existing)
-            target->addItem(floor->name, floor->id);
+            target->addItem(QStringLiteral("%1 (%2 m)").arg(floor->name).arg(floor->elevationM, 0, 'f', 1),
+                            floor->id);
         target->setCurrentIndex(std::max(0, target->findData(e.existingFloorId)));
         m_table->setCellWidget(row, Target, target);
         m_table->setItem(row, Name, new QTableWidgetItem(e.name));
+        // Updating a project floor keeps its name (the user may still type another); a new one is numbered.
+        connect(target, &QComboBox::activated, this, [this, row, target, order = f.order] {
+            const Floor* floor = m_document->project().find<Floor>(target->currentData().toString());
+            m_table->item(row, Name)->setText(floor ? floor->name : QStringLiteral("Level %1").arg(order));
+        });
     }
     m_table->resizeColumnsToContents();
 }

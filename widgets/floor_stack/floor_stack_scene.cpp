@@ -1,9 +1,11 @@
 #include "floor_stack_scene.h"
 
+#include "label_declutter.h"
 #include "map_texture.h"
 
 #include <vtkActor.h>
 #include <vtkBillboardTextActor3D.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -138,9 +140,46 @@ FloorStackScene::FloorStackScene(vtkRenderer* renderer)
     cube->SetZLength(0.25);
     cube->SetCenter(0, 0, 0.125);
     m_tagMapper.TakeReference(sharedMapper(cube));
+    // The labels are placed for the camera of each frame, just before it is drawn.
+    m_declutter = vtkSmartPointer<vtkCallbackCommand>::New();
+    m_declutter->SetClientData(this);
+    m_declutter->SetCallback([](vtkObject*, unsigned long, void* scene, void*) {
+        static_cast<FloorStackScene*>(scene)->declutter();
+    });
+    m_renderer->AddObserver(vtkCommand::StartEvent, m_declutter);
+}
+
+void FloorStackScene::declutter() {
+    std::vector<LabelCandidate> labels;
+    const auto want = [&](vtkBillboardTextActor3D* actor, bool wanted, int priority, const double* color,
+                          std::vector<std::array<double, 3>> anchors = {}) {
+        if (!actor)
+            return;
+        if (wanted)
+            labels.push_back({actor, priority, color, std::move(anchors)});
+        else
+            actor->SetVisibility(false);
+    };
+    // Floors first and always (unless labels are off), at any corner of their frame; then the selection
+    // and the robots, POIs, tags, and the maps' names last.
+    for (std::size_t i = 0; i < m_floorLabels.size(); ++i)
+        want(m_floorLabels[i], m_options.labels, 0, nullptr,
+             i < m_floorCorners.size() ? m_floorCorners[i] : std::vector<std::array<double, 3>>{});
+    for (auto& l : m_robotLabels)
+        want(l, markerLabelsVisible(), 1, nullptr);
+    for (auto& [id, m] : m_pois)
+        want(m.label, markerLabelsVisible(), id == m_selectedPoi ? 1 : 2,
+             id == m_selectedPoi ? nullptr : kPoiColor);
+    for (auto& [id, markers] : m_nodes)
+        for (Marker& m : markers)
+            want(m.label, markerLabelsVisible(), 3, kNodeColor);
+    for (auto& [id, props] : m_maps)
+        want(props.label, markerLabelsVisible(), 4, kConnectorColor);
+    declutterLabels(m_renderer, std::move(labels));
 }
 
 FloorStackScene::~FloorStackScene() {
+    m_renderer->RemoveObserver(m_declutter);
     m_renderer->RemoveAllViewProps();
 }
 
@@ -153,6 +192,7 @@ void FloorStackScene::reset(const Project& project) {
     m_nodes.clear();
     m_connectors.clear();
     m_floorLabels.clear();
+    m_floorCorners.clear();
     m_floorFrames.clear();
     m_routeActor = nullptr;
     relayout(project);
@@ -173,7 +213,8 @@ void FloorStackScene::apply(const Project& project, const Change& change) {
     case ObjectKind::Floor:
     case ObjectKind::Map:
     case ObjectKind::Connector:
-        if (change.type != Change::Type::PressureReferenceChanged)
+        if (change.type != Change::Type::PressureReferenceChanged &&
+            change.type != Change::Type::ScheduleChanged)
             relayout(project);
         return;
     case ObjectKind::Poi:
@@ -306,16 +347,38 @@ void FloorStackScene::syncFloorLabels(const Project&) {
     for (auto& l : m_floorLabels)
         m_renderer->RemoveActor(l);
     m_floorLabels.clear();
+    m_floorCorners.clear();
     for (auto& a : m_floorFrames)
         m_renderer->RemoveActor(a);
     m_floorFrames.clear();
+    // A floor with no maps on the stack is still named, at the corner where the others are.
+    glm::dvec2 corner(0.0);
+    bool anyBounds = false;
+    for (const StackFloorLevel& f : m_layout.floors())
+        if (f.min.x < f.max.x) {
+            corner = anyBounds ? glm::min(corner, f.min) : f.min;
+            anyBounds = true;
+        }
     int index = 0;
     for (const StackFloorLevel& f : m_layout.floors()) {
         const double* tint = floorTint(index++);
-        if (!(f.min.x < f.max.x))
-            continue;
-        // A frame around the floor's maps, in the floor's colour, a little larger than they are.
         const double pad = m_glyphSize * 2;
+        if (!(f.min.x < f.max.x)) {
+            const double color[3] = {tint[0] * 0.4, tint[1] * 0.4, tint[2] * 0.4};
+            auto label = makeLabel(color, 18);
+            label->GetTextProperty()->SetJustificationToLeft();
+            label->SetInput(QStringLiteral("%1 · %2 m (no maps)")
+                                .arg(f.name)
+                                .arg(f.elevationM, 0, 'f', 2)
+                                .toUtf8()
+                                .constData());
+            label->SetPosition(corner.x - pad, corner.y - pad, f.z + 0.2);
+            m_renderer->AddActor(label);
+            m_floorLabels.push_back(label);
+            m_floorCorners.emplace_back();
+            continue;
+        }
+        // A frame around the floor's maps, in the floor's colour, a little larger than they are.
         const double z = f.z - 0.05;
         const double frameColor[3] = {tint[0] * 0.55, tint[1] * 0.55, tint[2] * 0.55};
         auto frame = tubeActor({{f.min.x - pad, f.min.y - pad, z},
@@ -335,6 +398,9 @@ void FloorStackScene::syncFloorLabels(const Project&) {
         label->SetVisibility(m_options.labels);
         m_renderer->AddActor(label);
         m_floorLabels.push_back(label);
+        m_floorCorners.push_back({{f.max.x + pad, f.min.y - pad, f.z + 0.2},
+                                  {f.min.x - pad, f.max.y + pad, f.z + 0.2},
+                                  {f.max.x + pad, f.max.y + pad, f.z + 0.2}});
     }
 }
 

@@ -10,12 +10,14 @@
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
 
+#include <array>
 #include <map>
 #include <optional>
 #include <vector>
 
 class vtkActor;
 class vtkBillboardTextActor3D;
+class vtkCallbackCommand;
 class vtkPolyData;
 class vtkPolyDataMapper;
 class vtkProp;
@@ -133,6 +135,8 @@ private:
     /// All pins as one actor (one draw for hundreds of POIs); a cell array says whose each cone is.
     void rebuildPins();
     bool markerLabelsVisible() const { return m_options.labels && !m_interacting; }
+    /// Places the labels for the current camera (before every frame): see declutterLabels.
+    void declutter();
 
     vtkRenderer* m_renderer;
     vtkSmartPointer<vtkPolyData> m_pinTemplate;
@@ -148,6 +152,7 @@ private:
     std::map<QString, std::vector<Marker>> m_nodes; ///< one per placement
     std::map<QString, vtkSmartPointer<vtkActor>> m_connectors;
     std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> m_floorLabels;
+    std::vector<std::vector<std::array<double, 3>>> m_floorCorners; ///< other places for each floor's label
     std::vector<vtkSmartPointer<vtkActor>> m_floorFrames;
     std::vector<StackRouteLeg> m_route;
     vtkSmartPointer<vtkActor> m_routeActor;
@@ -157,6 +162,7 @@ private:
     QString m_selectedPoi;
     double m_glyphSize = 1.0;
     Stats m_stats;
+    vtkSmartPointer<vtkCallbackCommand> m_declutter;
 };
 
 } // namespace waymark

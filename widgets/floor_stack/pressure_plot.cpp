@@ -101,15 +101,21 @@ QChart* makeChart(const QString& title) {
 PressurePlot::PressurePlot(QWidget* parent)
     : QWidget(parent)
     , m_pressure(makeChart(tr("Pressure")))
-    , m_delta(makeChart(tr("ΔP of the smoothed pressure")))
+    , m_delta(makeChart(tr("ΔP of the smoothed pressure, and the threshold (dashed)")))
     , m_pressureView(new QChartView(m_pressure, this))
     , m_deltaView(new QChartView(m_delta, this)) {
     m_pressureView->setRenderHint(QPainter::Antialiasing);
     m_deltaView->setRenderHint(QPainter::Antialiasing);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(m_pressureView, 3);
-    layout->addWidget(m_deltaView, 2);
+    // Equal heights: the ΔP chart's axis titles and labels need as much room as the pressure's.
+    layout->addWidget(m_pressureView, 1);
+    layout->addWidget(m_deltaView, 1);
+    m_delta->legend()->hide(); // its title says what is drawn: the legend would take the plot's height
+}
+
+QColor PressurePlot::floorColor(int order) {
+    return kFloorColors[std::size_t(order) % std::size(kFloorColors)];
 }
 
 void PressurePlot::clear() {
@@ -134,6 +140,7 @@ void PressurePlot::setData(const PressureSeries& series, const Segmentation& s) 
     x->setRange(0, std::max(minutes, 1e-3));
     auto* y = new QValueAxis;
     y->setTitleText(tr("hPa"));
+    y->setTickCount(4);
     const auto [lo, hi] = std::minmax_element(series.pressureHpa.begin(), series.pressureHpa.end());
     const double pad = std::max(0.05, (*hi - *lo) * 0.05);
     y->setRange(*lo - pad, *hi + pad);
@@ -149,16 +156,15 @@ void PressurePlot::setData(const PressureSeries& series, const Segmentation& s) 
                x, y);
     for (const DetectedFloor& f : s.floors) {
         const QColor color = kFloorColors[std::size_t(f.order) % std::size(kFloorColors)];
-        bool first = true;
         for (const auto& [start, end] : f.spans) {
             auto* mean =
                 line(QStringLiteral("floor %1 · %2 m").arg(f.order).arg(f.elevationM, 0, 'f', 1),
                      {QPointF(start / 60.0, f.meanHpa), QPointF(end / 60.0, f.meanHpa)}, QPen(color, 4));
             attach(m_pressure, mean, x, y);
-            if (!first)
-                for (QLegendMarker* m : m_pressure->legend()->markers(mean))
-                    m->setVisible(false);
-            first = false;
+            // The floors' colours are explained by the import table; one legend entry each would be
+            // cut to "floor 0 · 0.0…" in a dialog of ordinary width.
+            for (QLegendMarker* m : m_pressure->legend()->markers(mean))
+                m->setVisible(false);
         }
     }
 
@@ -168,6 +174,7 @@ void PressurePlot::setData(const PressureSeries& series, const Segmentation& s) 
     dx->setRange(0, std::max(minutes, 1e-3));
     auto* dy = new QValueAxis;
     dy->setTitleText(tr("Pa per sample"));
+    dy->setTickCount(4);
     double top = s.threshold * 100 * 3;
     for (double d : s.deltaHpa)
         top = std::max(top, d * 100);

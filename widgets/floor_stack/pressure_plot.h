@@ -6,6 +6,7 @@
 #include <QWidget>
 
 class QChart;
+class QColor;
 class QChartView;
 
 namespace waymark {
@@ -28,6 +29,8 @@ public:
 
     /// Points per line after reduction.
     static constexpr int kMaxPoints = 4000;
+    /// The colour floor `order` is drawn in (the import dialog's table uses it too).
+    static QColor floorColor(int order);
 
 private:
     QChart* m_pressure;

@@ -7,11 +7,61 @@
 
 #include "io/map_image_renderer.h"
 
+#include <QFontMetricsF>
 #include <QGraphicsPathItem>
-#include <QGraphicsSimpleTextItem>
+#include <QPainter>
 #include <QSet>
 
 namespace waymark {
+
+namespace {
+
+/// A message about the map (why it is not shown) as a light card of constant size on screen, above the
+/// annotations so their labels never cover it.
+class MessageCardItem : public QGraphicsItem {
+public:
+    MessageCardItem(QString title, QString detail)
+        : m_title(std::move(title))
+        , m_detail(std::move(detail)) {
+        setFlag(ItemIgnoresTransformations);
+        setZValue(50);
+        m_font.setPixelSize(14);
+        m_bold = m_font;
+        m_bold.setBold(true);
+        const QFontMetricsF bold(m_bold), plain(m_font);
+        double width = bold.horizontalAdvance(m_title);
+        for (const QString& line : m_detail.split(QLatin1Char('\n')))
+            width = std::max(width, plain.horizontalAdvance(line));
+        m_rect = QRectF(0, 0, width + 2 * kPadding,
+                        bold.height() + plain.height() * (m_detail.count(QLatin1Char('\n')) + 1) +
+                            2 * kPadding + 4);
+    }
+    QRectF boundingRect() const override { return m_rect.adjusted(-1, -1, 1, 1); }
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override {
+        painter->setRenderHint(QPainter::Antialiasing);
+        painter->setPen(QPen(QColor(176, 32, 32), 1.5));
+        painter->setBrush(QColor(255, 246, 240));
+        painter->drawRoundedRect(m_rect, 6, 6);
+        const QRectF text = m_rect.adjusted(kPadding, kPadding, -kPadding, -kPadding);
+        painter->setFont(m_bold);
+        painter->setPen(QColor(140, 16, 16)); // 7.9:1 on the card
+        painter->drawText(text, Qt::AlignLeft | Qt::AlignTop, m_title);
+        painter->setFont(m_font);
+        painter->setPen(QColor(32, 32, 32));
+        painter->drawText(text.adjusted(0, QFontMetricsF(m_bold).height() + 4, 0, 0),
+                          Qt::AlignLeft | Qt::AlignTop, m_detail);
+    }
+
+private:
+    static constexpr double kPadding = 12;
+    QString m_title;
+    QString m_detail;
+    QFont m_font;
+    QFont m_bold;
+    QRectF m_rect;
+};
+
+} // namespace
 
 MapScene::MapScene(Document* document, SelectionModel* selection, const QString& mapId, QObject* parent)
     : QGraphicsScene(parent)
@@ -29,10 +79,13 @@ MapScene::MapScene(Document* document, SelectionModel* selection, const QString&
         const double margin = std::max(grid.width(), grid.height()) * 0.05 + 10;
         setSceneRect(QRectF(0, 0, grid.width(), grid.height()).adjusted(-margin, -margin, margin, margin));
     } else {
-        auto* text = addSimpleText(
-            QStringLiteral("The map file of “%1” could not be loaded.\n%2")
-                .arg(localMap ? localMap->name : mapId, localMap ? localMap->sourcePath : QString()));
-        text->setBrush(QColor(160, 30, 30));
+        auto* message = new MessageCardItem(
+            QStringLiteral("The map file of “%1” could not be loaded").arg(localMap ? localMap->name : mapId),
+            QStringLiteral(
+                "%1\nIts annotations are kept and saved; put the file back and reopen the project.")
+                .arg(localMap ? localMap->sourcePath : QString()));
+        message->setPos(-45, -45);
+        addItem(message);
         setSceneRect(QRectF(-50, -50, 600, 200));
     }
     m_topology = new TopologyOverlayItem;
@@ -255,6 +308,10 @@ void MapScene::setRobots(std::vector<RobotMarker> robots) {
 
 const RobotMarker* MapScene::robot(const QString& id) const {
     return m_robots->robot(id);
+}
+
+const std::vector<RobotMarker>& MapScene::robots() const {
+    return m_robots->robots();
 }
 
 std::size_t MapScene::robotCount() const {

@@ -72,6 +72,7 @@ public:
     /// The live robots on this map.
     void setRobots(std::vector<RobotMarker> robots);
     const RobotMarker* robot(const QString& id) const;
+    const std::vector<RobotMarker>& robots() const;
     std::size_t robotCount() const;
     void setColorScheme(ColorScheme scheme);
 

@@ -2,12 +2,15 @@
 
 #include "grid_layer_item.h"
 #include "map_scene.h"
+#include "robot_layer_item.h"
 #include "tools/abstract_tool.h"
 #include "tools/annotation_editing.h"
 #include "tools/tool_manager.h"
 
+#include <QContextMenuEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QPainter>
 #include <QScrollBar>
 #include <QWheelEvent>
 
@@ -195,6 +198,45 @@ void MapView::keyReleaseEvent(QKeyEvent* event) {
 void MapView::leaveEvent(QEvent* event) {
     Q_EMIT cursorMoved(QString());
     QGraphicsView::leaveEvent(event);
+}
+
+void MapView::paintEvent(QPaintEvent* event) {
+    if (scene()) {
+        QGraphicsView::paintEvent(event);
+        return;
+    }
+    // No map open (a new or empty project, or one that failed to open): say what to do, on the
+    // background a map would have.
+    QPainter painter(viewport());
+    painter.fillRect(viewport()->rect(), backgroundBrush());
+    QFont font = painter.font();
+    font.setPixelSize(15);
+    painter.setFont(font);
+    painter.setPen(QColor(235, 238, 242));
+    painter.drawText(viewport()->rect().adjusted(24, 24, -24, -24), Qt::AlignCenter | Qt::TextWordWrap,
+                     tr("No map open.\n\nImport a ROS map with File → Import Map… (Ctrl+I), open a project "
+                        "(Ctrl+O), or drop a map .yaml or a .waymark project here."));
+}
+
+void MapView::contextMenuEvent(QContextMenuEvent* event) {
+    const MapScene* s = mapScene();
+    const RobotMarker* nearest = nullptr;
+    double best = kRobotHitRadius;
+    if (s)
+        for (const RobotMarker& r : s->robots()) {
+            const QPointF at = mapFromScene(s->toScene({r.pose.x, r.pose.y}));
+            if (const double d = std::hypot(at.x() - event->pos().x(), at.y() - event->pos().y());
+                d <= best) {
+                best = d;
+                nearest = &r;
+            }
+        }
+    if (!nearest) {
+        QGraphicsView::contextMenuEvent(event);
+        return;
+    }
+    event->accept();
+    Q_EMIT robotMenuRequested(nearest->id, event->globalPos());
 }
 
 void MapView::reportCursor(const QPoint& viewPos) {

@@ -20,6 +20,9 @@ class MapView : public QGraphicsView {
 public:
     static constexpr double kMaxPixelsPerCell = 64.0;
     static constexpr int kMaxLabelledAnnotations = 150;
+    /// How near (view pixels) a right-click must be to a robot's centre to be about it (its body's radius
+    /// is 10 px, its nose 17 px).
+    static constexpr double kRobotHitRadius = 16.0;
 
     explicit MapView(QWidget* parent = nullptr);
 
@@ -40,6 +43,8 @@ Q_SIGNALS:
     /// The cursor's place on the map: map-frame metres, the cell and its value when inside the grid.
     void cursorMoved(const QString& description);
     void zoomChanged(double pixelsPerCell);
+    /// A right-click on a live robot: the window offers what can be done with it.
+    void robotMenuRequested(const QString& robotId, const QPoint& globalPos);
 
 protected:
     void wheelEvent(QWheelEvent* event) override;
@@ -49,8 +54,10 @@ protected:
     void keyPressEvent(QKeyEvent* event) override;
     void keyReleaseEvent(QKeyEvent* event) override;
     void leaveEvent(QEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
     void drawForeground(QPainter* painter, const QRectF& rect) override;
+    void paintEvent(QPaintEvent* event) override;
 
 private:
     void reportCursor(const QPoint& viewPos);

@@ -47,6 +47,7 @@ public:
 
     void setRobots(std::vector<RobotMarker> robots);
     const RobotMarker* robot(const QString& id) const;
+    const std::vector<RobotMarker>& robots() const { return m_robots; }
     std::size_t robotCount() const { return m_robots.size(); }
 
     QRectF boundingRect() const override { return m_bounds; }

@@ -7,6 +7,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QStyledItemDelegate>
 #include <QTimeEdit>
 #include <QToolButton>
 #include <QTreeWidget>
@@ -27,6 +28,27 @@ QString duration(double seconds) {
         return QStringLiteral("%1 s").arg(s);
     return QStringLiteral("%1 min %2 s").arg(s / 60).arg(s % 60, 2, 10, QLatin1Char('0'));
 }
+
+/// Rows as high as their text wrapped to its column's width (the tree itself measures one line).
+class WrappingDelegate : public QStyledItemDelegate {
+public:
+    explicit WrappingDelegate(QTreeView* view)
+        : QStyledItemDelegate(view)
+        , m_view(view) {}
+
+    QSize sizeHint(const QStyleOptionViewItem& option, const QModelIndex& index) const override {
+        QStyleOptionViewItem o(option);
+        initStyleOption(&o, index);
+        const QSize single = QStyledItemDelegate::sizeHint(option, index);
+        const int width = std::max(24, m_view->columnWidth(index.column()) - 10);
+        const QRect wrapped =
+            o.fontMetrics.boundingRect(QRect(0, 0, width, 100000), Qt::TextWordWrap, o.text);
+        return {single.width(), std::max(single.height(), wrapped.height() + 6)};
+    }
+
+private:
+    QTreeView* m_view;
+};
 
 void selectById(QComboBox* box, const QString& id) {
     box->setCurrentIndex(box->findData(id));
@@ -79,11 +101,28 @@ RoutePanel::RoutePanel(Document* document, LiveTopology* topology, QWidget* pare
     m_legs->setColumnCount(ColumnCount);
     m_legs->setHeaderLabels({tr("#"), tr("Map"), tr("From → to"), tr("Length"), tr("Time")});
     m_legs->setRootIsDecorated(false);
-    m_legs->setUniformRowHeights(true);
     m_legs->setAlternatingRowColors(true);
+    // Names wrap rather than being cut: the map and the way share what the numbers leave.
+    m_legs->setWordWrap(true);
+    m_legs->setTextElideMode(Qt::ElideNone);
+    m_legs->setItemDelegate(new WrappingDelegate(m_legs));
     m_legs->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_legs->header()->setStretchLastSection(false);
+    m_legs->header()->setSectionResizeMode(Map, QHeaderView::Stretch);
     m_legs->header()->setSectionResizeMode(FromTo, QHeaderView::Stretch);
+    // Rows are as high as their wrapped text only if laid out again when the columns change width.
+    connect(m_legs->header(), &QHeaderView::sectionResized, m_legs, [this] {
+        if (m_relayoutQueued)
+            return;
+        m_relayoutQueued = true;
+        QMetaObject::invokeMethod(
+            m_legs,
+            [this] {
+                m_relayoutQueued = false;
+                m_legs->doItemsLayout();
+            },
+            Qt::QueuedConnection);
+    });
     m_legs->setToolTip(tr("Click a leg to open its map with the path drawn"));
 
     auto* layout = new QVBoxLayout(this);
@@ -119,6 +158,9 @@ RoutePanel::RoutePanel(Document* document, LiveTopology* topology, QWidget* pare
         if (change.kind == ObjectKind::Poi &&
             (change.type != Change::Type::Modified || change.property == Property::Name))
             refillPois();
+        // A schedule's multiplier may change the route without changing the topology.
+        if (change.type == Change::Type::ScheduleChanged || change.property == Property::Schedule)
+            recompute();
     });
 }
 
@@ -230,6 +272,25 @@ void RoutePanel::showRoute() {
         item->setText(Length, leg.kind == RouteLeg::Kind::Local ? tr("%1 m").arg(leg.lengthM, 0, 'f', 1)
                                                                 : QStringLiteral("—"));
         item->setText(Time, duration(leg.durationS));
+        // The schedule in force where the leg starts, when it is not the nominal cost.
+        const QString scheduleId =
+            leg.kind == RouteLeg::Kind::Local
+                ? (project.find<LocalMap>(leg.mapId) ? project.find<LocalMap>(leg.mapId)->scheduleId
+                                                     : QString())
+                : (project.find<Connector>(leg.connectorId)
+                       ? project.find<Connector>(leg.connectorId)->scheduleId
+                       : QString());
+        if (const EdgeCostSchedule* schedule = project.schedule(scheduleId)) {
+            const WeekTime at = wrapWeekTime(m_route->departure + leg.departS);
+            const double multiplier = ScheduleProfile(*schedule).multiplierAt(at);
+            if (multiplier != 1.0)
+                item->setText(
+                    Time, QStringLiteral("%1 (×%2)").arg(duration(leg.durationS)).arg(multiplier, 0, 'g', 3));
+            item->setToolTip(Time, tr("Schedule “%1”: ×%2 at %3")
+                                       .arg(schedule->name)
+                                       .arg(multiplier, 0, 'g', 3)
+                                       .arg(formatWeekTime(at)));
+        }
         item->setTextAlignment(Length, Qt::AlignRight | Qt::AlignVCenter);
         item->setTextAlignment(Time, Qt::AlignRight | Qt::AlignVCenter);
         item->setData(Step, Qt::UserRole, int(i));
@@ -239,12 +300,15 @@ void RoutePanel::showRoute() {
     }
     for (const RouteNode& n : m_route->nodes)
         switches += n.kind == TopologyNode::Kind::SwitchingNode;
+    const auto count = [](int n, const QString& one, const QString& many) {
+        return QStringLiteral("%1 %2").arg(n).arg(n == 1 ? one : many);
+    };
     m_summary->setText(
-        tr("%1 m, %2, arriving %3 — %4 switching node(s), %5 map(s)")
+        tr("%1 m, %2, arriving %3 — %4, %5")
             .arg(m_route->lengthM, 0, 'f', 1)
             .arg(duration(m_route->durationS), formatWeekTime(m_route->departure + m_route->durationS))
-            .arg(switches)
-            .arg(maps));
+            .arg(count(switches, tr("switching node"), tr("switching nodes")),
+                 count(maps, tr("map"), tr("maps"))));
 }
 
 void RoutePanel::activateLeg(QTreeWidgetItem* item) {

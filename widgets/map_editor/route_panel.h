@@ -61,6 +61,7 @@ private:
     QTimeEdit* m_time;
     QLabel* m_summary;
     QTreeWidget* m_legs;
+    bool m_relayoutQueued = false;
     std::optional<Route> m_route;
     QString m_failure;
     bool m_refilling = false;

@@ -6,6 +6,7 @@
 
 #include "io/doorplate_renderer.h"
 #include "io/doorplate_verifier.h"
+#include "model/commands/doorplate_template_commands.h"
 #include "model/document.h"
 
 #include <QCheckBox>
@@ -89,10 +90,26 @@ void TagDesigner::buildUi() {
     auto* remove = new QPushButton(tr("Delete"));
     bar->addWidget(duplicate);
     bar->addWidget(remove);
-    QAction* undo = m_document->undoStack()->createUndoAction(this, tr("Undo"));
-    QAction* redo = m_document->undoStack()->createRedoAction(this, tr("Redo"));
+    // The designer's own undo takes back template edits only; project edits are the editor's to undo.
+    QUndoStack* stack = m_document->undoStack();
+    auto* undo = new QAction(this);
+    auto* redo = new QAction(this);
     undo->setShortcut(QKeySequence::Undo);
     redo->setShortcut(QKeySequence::Redo);
+    connect(undo, &QAction::triggered, stack, &QUndoStack::undo);
+    connect(redo, &QAction::triggered, stack, &QUndoStack::redo);
+    const auto updateUndo = [stack, undo, redo] {
+        const QUndoCommand* back = stack->index() > 0 ? stack->command(stack->index() - 1) : nullptr;
+        const QUndoCommand* forward = stack->command(stack->index());
+        undo->setEnabled(isDoorplateTemplateStep(back));
+        redo->setEnabled(isDoorplateTemplateStep(forward));
+        undo->setText(undo->isEnabled() ? tr("Undo %1").arg(back->text()) : tr("Undo template edit"));
+        redo->setText(redo->isEnabled() ? tr("Redo %1").arg(forward->text()) : tr("Redo template edit"));
+        undo->setToolTip(undo->isEnabled() ? undo->text() : tr("Nothing to undo in the templates"));
+        redo->setToolTip(redo->isEnabled() ? redo->text() : tr("Nothing to redo in the templates"));
+    };
+    connect(stack, &QUndoStack::indexChanged, this, updateUndo);
+    updateUndo();
     addAction(undo);
     addAction(redo);
     for (QAction* a : {undo, redo}) {

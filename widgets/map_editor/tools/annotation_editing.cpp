@@ -51,6 +51,15 @@ void removeAnnotations(Document* document, const QString& mapId, const QList<Obj
     document->undoStack()->endMacro();
 }
 
+QString stepText(const Document* document, const QString& verb,
+                 const std::vector<std::pair<ObjectRef, Pose2D>>& poses) {
+    if (poses.size() == 1)
+        if (const auto name = readProperty(document->project(), poses.front().first.kind,
+                                           poses.front().first.id, Property::Name))
+            return QStringLiteral("%1 “%2”").arg(verb, name->toString());
+    return QStringLiteral("%1 %2 annotations").arg(verb).arg(poses.size());
+}
+
 bool nudgeSelection(MapScene* scene, int cellsRight, int cellsUp) {
     std::vector<std::pair<ObjectRef, Pose2D>> poses;
     for (const ObjectRef& ref : scene->selection()->selected()) {
@@ -65,7 +74,7 @@ bool nudgeSelection(MapScene* scene, int cellsRight, int cellsUp) {
     if (poses.empty())
         return false;
     return commitPoses(scene->document(), scene->mapId(), poses,
-                       QStringLiteral("Nudge %1 annotation(s)").arg(poses.size()));
+                       stepText(scene->document(), QStringLiteral("Nudge"), poses));
 }
 
 double snapAngle(double radians, double step) {

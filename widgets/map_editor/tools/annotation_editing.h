@@ -17,6 +17,11 @@ class MapScene;
 bool commitPoses(Document* document, const QString& mapId,
                  const std::vector<std::pair<ObjectRef, Pose2D>>& poses, const QString& text);
 
+/// The undo history's text for one step on annotations: "Move “Waiting Room”" for one, "Move 3
+/// annotations" for several.
+QString stepText(const Document* document, const QString& verb,
+                 const std::vector<std::pair<ObjectRef, Pose2D>>& poses);
+
 /// Removes annotations from a map as one undo step: POIs are removed; switching nodes lose their
 /// placement on this map, and go entirely when it was their last.
 void removeAnnotations(Document* document, const QString& mapId, const QList<ObjectRef>& refs);

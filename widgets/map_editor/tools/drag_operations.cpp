@@ -44,7 +44,7 @@ void MoveDrag::finish(const QPointF& scenePos) {
         poses.emplace_back(ref, Pose2D{p.x, p.y, pose->theta});
     }
     if (!commitPoses(scene->document(), scene->mapId(), poses,
-                     QStringLiteral("Move %1 annotation(s)").arg(poses.size())))
+                     stepText(scene->document(), QStringLiteral("Move"), poses)))
         for (const auto& [ref, start] : m_start)
             scene->resync(ref); // refused: show the document's pose again
 }
