@@ -21,6 +21,7 @@
 #include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 #include <vtkStdString.h>
 #include <vtkTextProperty.h>
 #include <vtkTextRenderer.h>
@@ -189,10 +190,14 @@ TEST(FloorStackView, DraggingRendersAtHalfSizeWithoutMarkerNames) {
     Shown s;
     auto visibleLabels = [&] {
         int n = 0;
-        vtkPropCollection* props = s.view.glWidget()->renderer()->GetViewProps();
-        props->InitTraversal();
-        while (vtkProp* p = props->GetNextProp())
-            n += p->IsA("vtkBillboardTextActor3D") && p->GetVisibility();
+        vtkRendererCollection* layers = s.view.glWidget()->renderWindow()->GetRenderers();
+        layers->InitTraversal();
+        while (vtkRenderer* layer = layers->GetNextItem()) {
+            vtkPropCollection* props = layer->GetViewProps();
+            props->InitTraversal();
+            while (vtkProp* p = props->GetNextProp())
+                n += p->IsA("vtkBillboardTextActor3D") && p->GetVisibility();
+        }
         return n;
     };
     const int still = visibleLabels();
@@ -224,27 +229,31 @@ struct ShownLabel {
 /// justification.
 std::vector<ShownLabel> shownLabels(vtkRenderer* renderer) {
     std::vector<ShownLabel> out;
-    vtkPropCollection* props = renderer->GetViewProps();
-    props->InitTraversal();
-    while (vtkProp* prop = props->GetNextProp()) {
-        auto* label = vtkBillboardTextActor3D::SafeDownCast(prop);
-        if (!label || !label->GetVisibility() || !label->GetInput())
-            continue;
-        double p[3];
-        label->GetPosition(p);
-        renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
-        renderer->WorldToDisplay();
-        double d[3];
-        renderer->GetDisplayPoint(d);
-        int bbox[4];
-        vtkTextRenderer::GetInstance()->GetBoundingBox(label->GetTextProperty(),
-                                                       vtkStdString(label->GetInput()), bbox,
-                                                       renderer->GetRenderWindow()->GetDPI());
-        const double w = bbox[1] - bbox[0] + 1, h = bbox[3] - bbox[2] + 1;
-        double x = d[0] + label->GetDisplayOffset()[0], y = d[1] + label->GetDisplayOffset()[1];
-        if (label->GetTextProperty()->GetJustification() == VTK_TEXT_CENTERED)
-            x -= w / 2;
-        out.push_back({QString::fromUtf8(label->GetInput()), QRectF(x, y, w, h)});
+    vtkRendererCollection* layers = renderer->GetRenderWindow()->GetRenderers();
+    layers->InitTraversal();
+    while (vtkRenderer* layer = layers->GetNextItem()) {
+        vtkPropCollection* props = layer->GetViewProps();
+        props->InitTraversal();
+        while (vtkProp* prop = props->GetNextProp()) {
+            auto* label = vtkBillboardTextActor3D::SafeDownCast(prop);
+            if (!label || !label->GetVisibility() || !label->GetInput())
+                continue;
+            double p[3];
+            label->GetPosition(p);
+            renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
+            renderer->WorldToDisplay();
+            double d[3];
+            renderer->GetDisplayPoint(d);
+            int bbox[4];
+            vtkTextRenderer::GetInstance()->GetBoundingBox(label->GetTextProperty(),
+                                                           vtkStdString(label->GetInput()), bbox,
+                                                           renderer->GetRenderWindow()->GetDPI());
+            const double w = bbox[1] - bbox[0] + 1, h = bbox[3] - bbox[2] + 1;
+            double x = d[0] + label->GetDisplayOffset()[0], y = d[1] + label->GetDisplayOffset()[1];
+            if (label->GetTextProperty()->GetJustification() == VTK_TEXT_CENTERED)
+                x -= w / 2;
+            out.push_back({QString::fromUtf8(label->GetInput()), QRectF(x, y, w, h)});
+        }
     }
     return out;
 }

@@ -17,6 +17,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkTextProperty.h>
 #include <vtkTexture.h>
@@ -140,6 +141,18 @@ FloorStackScene::FloorStackScene(vtkRenderer* renderer)
     cube->SetZLength(0.25);
     cube->SetCenter(0, 0, 0.125);
     m_tagMapper.TakeReference(sharedMapper(cube));
+    // The names are drawn in a layer of their own over the scene, so that no map plane hides them; it
+    // shares the scene's camera and takes no interaction.
+    if (vtkRenderWindow* window = m_renderer->GetRenderWindow()) {
+        m_labelLayer = vtkSmartPointer<vtkRenderer>::New();
+        m_labelLayer->SetLayer(1);
+        m_labelLayer->InteractiveOff();
+        m_labelLayer->SetActiveCamera(m_renderer->GetActiveCamera());
+        window->SetNumberOfLayers(std::max(2, window->GetNumberOfLayers()));
+        window->AddRenderer(m_labelLayer);
+    } else {
+        m_labelLayer = m_renderer;
+    }
     // The labels are placed for the camera of each frame, just before it is drawn.
     m_declutter = vtkSmartPointer<vtkCallbackCommand>::New();
     m_declutter->SetClientData(this);
@@ -181,10 +194,16 @@ void FloorStackScene::declutter() {
 FloorStackScene::~FloorStackScene() {
     m_renderer->RemoveObserver(m_declutter);
     m_renderer->RemoveAllViewProps();
+    if (m_labelLayer != m_renderer) {
+        m_labelLayer->RemoveAllViewProps();
+        if (vtkRenderWindow* window = m_renderer->GetRenderWindow())
+            window->RemoveRenderer(m_labelLayer);
+    }
 }
 
 void FloorStackScene::reset(const Project& project) {
     m_renderer->RemoveAllViewProps();
+    m_labelLayer->RemoveAllViewProps();
     m_maps.clear();
     m_pois.clear();
     m_pins = nullptr;
@@ -277,7 +296,7 @@ void FloorStackScene::syncMaps(const Project& project) {
     for (auto it = m_maps.begin(); it != m_maps.end();) {
         if (!m_layout.map(it->first)) {
             m_renderer->RemoveActor(it->second.plane);
-            m_renderer->RemoveActor(it->second.label);
+            m_labelLayer->RemoveActor(it->second.label);
             it = m_maps.erase(it);
         } else {
             ++it;
@@ -295,7 +314,7 @@ void FloorStackScene::syncMaps(const Project& project) {
             props.plane->PickableOff();
             m_renderer->AddActor(props.plane);
             props.label = makeLabel(kConnectorColor, 13);
-            m_renderer->AddActor(props.label);
+            m_labelLayer->AddActor(props.label);
         }
         if (props.grid != map->grid.get()) {
             // Geometry and texture only when the grid itself is new.
@@ -345,7 +364,7 @@ void FloorStackScene::syncMaps(const Project& project) {
 
 void FloorStackScene::syncFloorLabels(const Project&) {
     for (auto& l : m_floorLabels)
-        m_renderer->RemoveActor(l);
+        m_labelLayer->RemoveActor(l);
     m_floorLabels.clear();
     m_floorCorners.clear();
     for (auto& a : m_floorFrames)
@@ -373,7 +392,7 @@ void FloorStackScene::syncFloorLabels(const Project&) {
                                 .toUtf8()
                                 .constData());
             label->SetPosition(corner.x - pad, corner.y - pad, f.z + 0.2);
-            m_renderer->AddActor(label);
+            m_labelLayer->AddActor(label);
             m_floorLabels.push_back(label);
             m_floorCorners.emplace_back();
             continue;
@@ -396,7 +415,7 @@ void FloorStackScene::syncFloorLabels(const Project&) {
             QStringLiteral("%1 · %2 m").arg(f.name).arg(f.elevationM, 0, 'f', 2).toUtf8().constData());
         label->SetPosition(f.min.x - pad, f.min.y - pad, f.z + 0.2);
         label->SetVisibility(m_options.labels);
-        m_renderer->AddActor(label);
+        m_labelLayer->AddActor(label);
         m_floorLabels.push_back(label);
         m_floorCorners.push_back({{f.max.x + pad, f.min.y - pad, f.z + 0.2},
                                   {f.min.x - pad, f.max.y + pad, f.z + 0.2},
@@ -406,7 +425,7 @@ void FloorStackScene::syncFloorLabels(const Project&) {
 
 void FloorStackScene::removeMarker(Marker& marker) {
     m_renderer->RemoveActor(marker.glyph);
-    m_renderer->RemoveActor(marker.label);
+    m_labelLayer->RemoveActor(marker.label);
 }
 
 void FloorStackScene::syncPoi(const Project& project, const QString& id) {
@@ -416,7 +435,7 @@ void FloorStackScene::syncPoi(const Project& project, const QString& id) {
     auto it = m_pois.find(id);
     if (!at) {
         if (it != m_pois.end()) {
-            m_renderer->RemoveActor(it->second.label);
+            m_labelLayer->RemoveActor(it->second.label);
             m_pois.erase(it);
             rebuildPins();
         }
@@ -425,7 +444,7 @@ void FloorStackScene::syncPoi(const Project& project, const QString& id) {
     if (it == m_pois.end()) {
         PoiMarker m;
         m.label = makeLabel(kPoiColor, 14);
-        m_renderer->AddActor(m.label);
+        m_labelLayer->AddActor(m.label);
         it = m_pois.emplace(id, m).first;
     }
     PoiMarker& m = it->second;
@@ -518,7 +537,7 @@ void FloorStackScene::syncNode(const Project& project, const QString& id) {
         m.label->SetVisibility(markerLabelsVisible());
         m.label->PickableOff();
         m_renderer->AddActor(m.glyph);
-        m_renderer->AddActor(m.label);
+        m_labelLayer->AddActor(m.label);
         markers.push_back(m);
     }
     m_nodes[id] = std::move(markers);
@@ -556,7 +575,7 @@ void FloorStackScene::syncConnector(const Project& project, const QString& id) {
 void FloorStackScene::syncAllMarkers(const Project& project) {
     for (auto it = m_pois.begin(); it != m_pois.end();)
         if (!project.find<Poi>(it->first)) {
-            m_renderer->RemoveActor(it->second.label);
+            m_labelLayer->RemoveActor(it->second.label);
             it = m_pois.erase(it);
         } else {
             ++it;
@@ -614,7 +633,7 @@ void FloorStackScene::setRobots(std::vector<StackRobot> robots) {
 
 void FloorStackScene::rebuildRobots() {
     for (auto& label : m_robotLabels)
-        m_renderer->RemoveActor(label);
+        m_labelLayer->RemoveActor(label);
     m_robotLabels.clear();
     // Each robot an arrowhead lying on its floor, pointing along its heading.
     auto points = vtkSmartPointer<vtkPoints>::New();
@@ -653,7 +672,7 @@ void FloorStackScene::rebuildRobots() {
             auto label = makeLabel(kRobotLabelColor, 12);
             label->SetInput(r.label.toUtf8().constData());
             label->SetPosition(top.x, top.y, top.z + size * 0.3);
-            m_renderer->AddActor(label);
+            m_labelLayer->AddActor(label);
             m_robotLabels.push_back(label);
         }
     }

@@ -139,6 +139,8 @@ private:
     void declutter();
 
     vtkRenderer* m_renderer;
+    vtkSmartPointer<vtkRenderer>
+        m_labelLayer; ///< the names, over everything (the scene's renderer without a window)
     vtkSmartPointer<vtkPolyData> m_pinTemplate;
     vtkSmartPointer<vtkActor> m_pins;
     std::vector<QString> m_pinCells; ///< cell id -> POI id

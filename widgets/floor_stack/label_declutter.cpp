@@ -1,5 +1,7 @@
 #include "label_declutter.h"
 
+#include <QRectF>
+
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
 #include <vtkRenderWindow.h>
@@ -65,12 +67,6 @@ QRectF rectAtAnchor(vtkRenderer* renderer, vtkBillboardTextActor3D* actor) {
 }
 
 } // namespace
-
-QRectF labelRect(vtkRenderer* renderer, vtkBillboardTextActor3D* actor) {
-    const QRectF r = rectAtAnchor(renderer, actor);
-    const int* offset = actor->GetDisplayOffset();
-    return r.isEmpty() ? r : r.translated(offset[0], offset[1]);
-}
 
 void declutterLabels(vtkRenderer* renderer, std::vector<LabelCandidate> labels) {
     vtkCamera* camera = renderer->GetActiveCamera();

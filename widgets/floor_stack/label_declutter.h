@@ -1,7 +1,5 @@
 #pragma once
 
-#include <QRectF>
-
 #include <array>
 #include <vector>
 
@@ -20,10 +18,6 @@ struct LabelCandidate {
     /// floor's name at any corner of its frame that is in view).
     std::vector<std::array<double, 3>> anchors{};
 };
-
-/// The screen rectangle of a label as the renderer will draw it (display pixels, y up), at its
-/// anchor plus display offset, after its text property's justification.
-QRectF labelRect(vtkRenderer* renderer, vtkBillboardTextActor3D* actor);
 
 /// Places the labels for the renderer's camera so that none covers another: by priority, the nearer
 /// first within one; each at its anchor or, if that is taken, just below, right or left of it (then at
