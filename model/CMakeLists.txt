@@ -11,6 +11,7 @@ add_library(waymark_model STATIC
     doorplate_payload.cpp
     doorplate_template.cpp
     floor_import.cpp
+    field_rules.cpp
     floor_segmentation.cpp
     pressure_changepoints.cpp
     pressure_map.cpp
@@ -24,6 +25,7 @@ add_library(waymark_model STATIC
     poi.cpp
     pressure_drift.cpp
     project.cpp
+    project_search.cpp
     project_validator.cpp
     result.cpp
     scan_range.cpp
@@ -39,6 +41,7 @@ add_library(waymark_model STATIC
     commands/set_placement_command.cpp
     commands/set_pressure_reference_command.cpp
     commands/set_property_command.cpp
+    commands/set_schedule_command.cpp
 )
 target_include_directories(waymark_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(waymark_model PUBLIC Qt6::Core Qt6::Gui Eigen3::Eigen)
