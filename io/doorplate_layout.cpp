@@ -304,7 +304,7 @@ Doorplate layoutPoiPlate(const Project& project, const Poi& poi, const Doorplate
     plate.accentColor = t.accentColor;
     if (t.headerHeightMm > 0)
         plate.headerMm = QRectF(0, 0, t.widthMm, t.headerHeightMm);
-    plate.payload = doorplatePayloadText(payloadForPoi(project, poi, t.codeWidthMm)).toUtf8();
+    plate.payload = doorplatePayloadText(payloadForPoi(project, poi, t.codeWidthMm, t.codePayload)).toUtf8();
     plate.doorplateCard = true;
     auto symbol = encodeFor(t, plate.payload);
     if (!symbol) {

@@ -35,6 +35,11 @@ DoorplateTemplate readTemplate(JsonFields& f) {
     number("code_x_mm", t.codeXMm);
     number("code_y_mm", t.codeYMm);
     t.quietZoneModules = f.optionalInteger("quiet_zone_modules").value_or(t.quietZoneModules);
+    const QString payload = f.optionalString("code_payload", toString(t.codePayload));
+    if (const auto p = codePayloadFromString(payload))
+        t.codePayload = *p;
+    else if (!f.failed())
+        f.fail(QStringLiteral("code_payload: unknown “%1” (expected full or compact)").arg(payload));
     const QString size = f.optionalString("datamatrix_size", t.dataMatrixSize.toString());
     if (const auto s = DataMatrixSize::fromString(size))
         t.dataMatrixSize = *s;
@@ -109,6 +114,7 @@ QJsonObject doorplateTemplateToJson(const DoorplateTemplate& t) {
         {QStringLiteral("code_x_mm"), t.codeXMm},
         {QStringLiteral("code_y_mm"), t.codeYMm},
         {QStringLiteral("quiet_zone_modules"), t.quietZoneModules},
+        {QStringLiteral("code_payload"), toString(t.codePayload)},
         {QStringLiteral("datamatrix_size"), t.dataMatrixSize.toString()},
         {QStringLiteral("qr_error_correction"), toString(t.qrErrorCorrection)},
         {QStringLiteral("aruco_dictionary"), t.arucoDictionary},

@@ -21,9 +21,14 @@ QString formatWidthMm(double widthMm) {
     return text;
 }
 
-DoorplatePayload payloadForPoi(const Project& project, const Poi& poi, double codeWidthMm) {
+DoorplatePayload payloadForPoi(const Project& project, const Poi& poi, double codeWidthMm, CodePayload kind) {
     DoorplatePayload p;
     p.name = poi.name;
+    p.poiId = poi.id;
+    p.mapId = poi.mapId;
+    p.widthMm = codeWidthMm;
+    if (kind == CodePayload::Compact)
+        return p;
     p.organization = project.name;
     p.department = poi.department;
     p.room = poi.room;

@@ -32,8 +32,10 @@ struct DoorplatePayload {
     friend bool operator==(const DoorplatePayload&, const DoorplatePayload&) = default;
 };
 
-/// The payload of a POI's plate whose code is printed `codeWidthMm` wide.
-DoorplatePayload payloadForPoi(const Project& project, const Poi& poi, double codeWidthMm);
+/// The payload of a POI's plate whose code is printed `codeWidthMm` wide: the whole contact, or (compact)
+/// only the name and the X-WAYMARK- fields.
+DoorplatePayload payloadForPoi(const Project& project, const Poi& poi, double codeWidthMm,
+                               CodePayload kind = CodePayload::Full);
 
 /// The vCard text (UTF-8 when encoded into a code).
 QString doorplatePayloadText(const DoorplatePayload& payload);

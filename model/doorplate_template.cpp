@@ -361,4 +361,15 @@ QStringList templateProblems(const DoorplateTemplate& t) {
     return problems;
 }
 
+QString toString(CodePayload payload) {
+    return payload == CodePayload::Compact ? QStringLiteral("compact") : QStringLiteral("full");
+}
+
+std::optional<CodePayload> codePayloadFromString(const QString& text) {
+    for (CodePayload p : {CodePayload::Full, CodePayload::Compact})
+        if (text == toString(p))
+            return p;
+    return std::nullopt;
+}
+
 } // namespace waymark

@@ -63,6 +63,13 @@ std::optional<PlateField> plateFieldFromString(const QString& text);
 QString displayName(PlateField field);
 const std::vector<PlateField>& allPlateFields();
 
+/// What a plate's code carries. The whole contact (what a phone shows), or only the place's name and the
+/// Waymark fields: a symbol of about 44 × 44 modules instead of 64 × 64 or more, which a robot's camera
+/// reads from a metre where the full one needs half that (see "Maps that annotate themselves").
+enum class CodePayload { Full, Compact };
+QString toString(CodePayload payload);
+std::optional<CodePayload> codePayloadFromString(const QString& text);
+
 /// How a plate looks. All lengths in millimetres, from the plate's top-left corner.
 struct DoorplateTemplate {
     QString id;
@@ -80,6 +87,7 @@ struct DoorplateTemplate {
     double codeXMm = 79.0;     ///< the code's top-left corner
     double codeYMm = 28.0;
     int quietZoneModules = 2;
+    CodePayload codePayload = CodePayload::Full;
     DataMatrixSize dataMatrixSize;
     QrErrorCorrection qrErrorCorrection = QrErrorCorrection::Medium;
     QString arucoDictionary = QStringLiteral("4x4_50");

@@ -71,8 +71,13 @@ int runPlateCommand(const QStringList& args, bool markers) {
     const QCommandLineOption dpi = dpiOption();
     parser.addOptions({outFile, markers ? tag : poi, floor, markers ? dictionary : symbology, width, paper,
                        perPage, templ, dpi, force});
+    const QCommandLineOption payload(
+        QStringLiteral("payload"),
+        QStringLiteral("What the code carries: full (the whole contact, default: the template's) or compact "
+                       "(the name and the Waymark fields: a smaller symbol robots read from further away)."),
+        QStringLiteral("kind"));
     if (!markers)
-        parser.addOption(reader);
+        parser.addOptions({reader, payload});
     parser.addPositionalArgument(QStringLiteral("project"),
                                  QStringLiteral("A Waymark project file (.waymark)."));
     const QString description =
@@ -132,6 +137,14 @@ int runPlateCommand(const QStringList& args, bool markers) {
         return UsageOrIo;
     }
     DoorplateTemplate t = *chosen;
+    if (!markers && parser.isSet(payload)) {
+        const auto p = codePayloadFromString(parser.value(payload));
+        if (!p) {
+            err() << "waymark " << command << ": --payload must be full or compact\n";
+            return UsageOrIo;
+        }
+        t.codePayload = *p;
+    }
     if (!markers && parser.isSet(symbology)) {
         const auto s = symbologyFromString(parser.value(symbology));
         if (!s || *s == Symbology::Aruco) {

@@ -269,15 +269,9 @@ Result<Scene> buildScene(const Project& project, const QString& projectPath, con
                                   .arg(kNearestWallSearchM);
             continue;
         }
-        DoorplatePayload payload = payloadForPoi(project, *poi, options.codeWidthMm);
-        if (options.compactPayload) {
-            DoorplatePayload compact;
-            compact.name = payload.name;
-            compact.poiId = payload.poiId;
-            compact.mapId = payload.mapId;
-            compact.widthMm = payload.widthMm;
-            payload = compact;
-        }
+        // The payload `waymark doorplates` prints with the template's code payload set alike.
+        const DoorplatePayload payload = payloadForPoi(project, *poi, options.codeWidthMm,
+                                                       options.compactPayload ? CodePayload::Compact : CodePayload::Full);
         const QString text = doorplatePayloadText(payload);
         auto symbol = encodeDataMatrix(text.toUtf8());
         if (!symbol)

@@ -42,6 +42,7 @@ DoorplateTemplate unusual() {
     t.logoPath = QStringLiteral("logos/hospital.svg");
     t.logoHeightMm = 20;
     t.accentColor = QStringLiteral("#aa3300");
+    t.codePayload = CodePayload::Compact;
     return t;
 }
 
@@ -124,6 +125,7 @@ TEST(DoorplateTemplateJson, BadFieldsAreNamed) {
         {{with("code_width_mm", QStringLiteral("wide"))},
          "field doorplate_templates[0].code_width_mm: expected a number"},
         {{with("quiet_zone_modules", 2.5)}, "quiet_zone_modules: expected a whole number"},
+        {{with("code_payload", QStringLiteral("tiny"))}, "code_payload: unknown “tiny” (expected full or compact)"},
         {{ok, ok}, "field doorplate_templates[1]: id: “a” is used by another template"},
         {{QJsonObject{{QStringLiteral("name"), QStringLiteral("no id")}}},
          "doorplate_templates[0].id: missing"},

@@ -170,3 +170,22 @@ TEST(DoorplatePayload, LongFieldsAreFoldedAndAnIndependentReaderReadsThem) {
     EXPECT_EQ(first("X-WAYMARK-POI").toString(), poi.id);
     EXPECT_EQ(first("X-WAYMARK-WIDTH-MM").toString(), QStringLiteral("40"));
 }
+
+TEST(DoorplatePayload, CompactCarriesTheNameAndTheWaymarkFieldsOnly) {
+    Project project;
+    project.name = QStringLiteral("Bispebjerg Hospital");
+    const QString text = doorplatePayloadText(payloadForPoi(project, xray(), 150, CodePayload::Compact));
+    // Read back by the vCard reader: nothing of the contact but the name.
+    auto card = parseVCard(text);
+    ASSERT_TRUE(card);
+    QStringList names;
+    for (const VCardProperty& p : card.value().properties)
+        names << p.name;
+    EXPECT_EQ(names, (QStringList{QStringLiteral("N"), QStringLiteral("FN"), QStringLiteral("X-WAYMARK-POI"),
+                                  QStringLiteral("X-WAYMARK-MAP"), QStringLiteral("X-WAYMARK-WIDTH-MM")}));
+    auto parsed = parseDoorplatePayload(text);
+    ASSERT_TRUE(parsed);
+    EXPECT_EQ(parsed.value().poiId, QStringLiteral("poi-7"));
+    EXPECT_EQ(parsed.value().widthMm, 150.0);
+    EXPECT_LT(text.toUtf8().size() * 2, doorplatePayloadText(payloadForPoi(project, xray(), 150)).toUtf8().size());
+}

@@ -77,6 +77,16 @@ TemplateEditor::TemplateEditor(QWidget* parent)
     connect(m_quietZone, &QSpinBox::valueChanged, this, [this](int v) {
         change(QStringLiteral("quiet zone"), [v](DoorplateTemplate& t) { t.quietZoneModules = v; });
     });
+    m_payload = new QComboBox;
+    m_payload->addItem(tr("The whole contact (phones)"), toString(CodePayload::Full));
+    m_payload->addItem(tr("Name and Waymark fields (robots read it from further)"), toString(CodePayload::Compact));
+    m_fields[QStringLiteral("code payload")] = m_payload;
+    code->addRow(tr("Code carries"), m_payload);
+    connect(m_payload, &QComboBox::activated, this, [this](int) {
+        change(QStringLiteral("code payload"), [this](DoorplateTemplate& t) {
+            t.codePayload = *codePayloadFromString(m_payload->currentData().toString());
+        });
+    });
     m_dataMatrixSize = new QComboBox;
     m_dataMatrixSize->addItem(tr("Smallest square that fits"), DataMatrixSize{}.toString());
     m_dataMatrixSize->addItem(tr("Smallest rectangle that fits"),
@@ -219,6 +229,7 @@ void TemplateEditor::setTemplate(const DoorplateTemplate& t) {
         spin->setValue(t.*member);
     m_symbology->setCurrentIndex(m_symbology->findData(int(t.symbology)));
     m_quietZone->setValue(t.quietZoneModules);
+    m_payload->setCurrentIndex(m_payload->findData(toString(t.codePayload)));
     m_dataMatrixSize->setCurrentIndex(m_dataMatrixSize->findData(t.dataMatrixSize.toString()));
     m_qrLevel->setCurrentIndex(m_qrLevel->findData(toString(t.qrErrorCorrection)));
     m_dictionary->setCurrentIndex(m_dictionary->findData(t.arucoDictionary));

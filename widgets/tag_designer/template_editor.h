@@ -63,6 +63,7 @@ private:
     QComboBox* m_qrLevel = nullptr;
     QComboBox* m_dictionary = nullptr;
     QSpinBox* m_quietZone = nullptr;
+    QComboBox* m_payload = nullptr;
     std::map<PlateField, QCheckBox*> m_shown;
     QFontComboBox* m_font = nullptr;
     QLineEdit* m_logo = nullptr;
