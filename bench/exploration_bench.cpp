@@ -32,6 +32,7 @@ struct Frames {
     ExplorationRun run;
     std::vector<QByteArray> files; ///< the encoded images, as read from disk
     std::vector<cv::Mat> withCode, withoutCode;
+    std::vector<cv::Mat> decoded; ///< of withCode, the frames where a code is read (not just in view)
     bool ok = false;
 };
 
@@ -62,7 +63,11 @@ const Frames& frames(const char* variable) {
         const bool shows = int(i) < truth.size() && !truth[int(i)][QStringLiteral("codes")].toArray().isEmpty();
         (shows ? f.withCode : f.withoutCode).push_back(grey);
     }
-    f.ok = !f.withCode.empty() && !f.withoutCode.empty();
+    const CodeDetector detector;
+    for (const cv::Mat& frame : f.withCode)
+        if (!detector.detect(frame).empty())
+            f.decoded.push_back(frame);
+    f.ok = !f.withCode.empty() && !f.withoutCode.empty() && !f.decoded.empty();
     return f;
 }
 
@@ -76,8 +81,8 @@ void BM_FindCodesAndPoses(benchmark::State& state) {
         state.SkipWithError("set WAYMARK_BENCH_RUN_VGA / _HD to simulated runs (scripts/bench-exploration)");
         return;
     }
-    const bool withCode = state.range(1) != 0;
-    const std::vector<cv::Mat>& set = withCode ? f.withCode : f.withoutCode;
+    const int kind = int(state.range(1)); // 0 no code in view, 1 a code in view, 2 a code read
+    const std::vector<cv::Mat>& set = kind == 0 ? f.withoutCode : kind == 1 ? f.withCode : f.decoded;
     const CodeDetector detector;
     std::size_t i = std::size_t(state.thread_index()) * 7;
     std::int64_t found = 0;
@@ -91,10 +96,10 @@ void BM_FindCodesAndPoses(benchmark::State& state) {
     }
     state.SetItemsProcessed(state.iterations());
     state.counters["codes_per_frame"] = benchmark::Counter(double(found) / double(state.iterations()));
-    state.SetLabel(withCode ? "frames with a code" : "frames without a code");
+    state.SetLabel(kind == 0 ? "no code in view" : kind == 1 ? "a code in view" : "a code read");
 }
 BENCHMARK(BM_FindCodesAndPoses)
-    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgsProduct({{0, 1}, {0, 1, 2}})
     ->ArgNames({"hd", "code"})
     ->Threads(1)
     ->Threads(2)
@@ -108,7 +113,8 @@ void BM_ZxingReaderLike(benchmark::State& state) {
         state.SkipWithError("set WAYMARK_BENCH_RUN_VGA / _HD");
         return;
     }
-    const std::vector<cv::Mat>& set = state.range(1) ? f.withCode : f.withoutCode;
+    const int kind = int(state.range(1));
+    const std::vector<cv::Mat>& set = kind == 0 ? f.withoutCode : kind == 1 ? f.withCode : f.decoded;
     ZXing::DecodeHints hints;
     hints.setFormats(ZXing::BarcodeFormat::DataMatrix);
     hints.setTryHarder(true);
@@ -123,7 +129,7 @@ void BM_ZxingReaderLike(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations());
     state.counters["codes_per_frame"] = benchmark::Counter(double(found) / double(state.iterations()));
 }
-BENCHMARK(BM_ZxingReaderLike)->ArgsProduct({{0, 1}, {0, 1}})->ArgNames({"hd", "code"})->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(BM_ZxingReaderLike)->ArgsProduct({{0, 1}, {0, 1, 2}})->ArgNames({"hd", "code"})->Threads(1)->Threads(2)->UseRealTime();
 
 /// Reading an image file into grey pixels, what the annotation pays on top of finding the codes.
 void BM_DecodeImageFile(benchmark::State& state) {

@@ -429,6 +429,12 @@ std::vector<DetectedCode> CodeDetector::detect(const cv::Mat& grey) const {
         again.retryHarder = false;
         again.prefilter = false;
         const CodeDetector retry(again);
+        // zxing-cpp looks at frames over 500 px reduced: a small code is read in its own region.
+        DetectorOptions regional = again;
+        regional.prefilter = true;
+        found = CodeDetector(regional).detect(grey);
+        if (!found.empty())
+            return found;
         cv::Mat equalised;
         cv::createCLAHE(3.0, cv::Size(8, 8))->apply(grey, equalised);
         found = retry.detect(equalised);

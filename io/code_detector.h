@@ -47,8 +47,9 @@ struct DetectorOptions {
     bool refineCorners = true;
     /// Skip the decoders on frames whose cheap texture test finds no region that could hold a code.
     bool prefilter = true;
-    /// When nothing decodes, try again on the image with its contrast equalised (CLAHE: glare, low
-    /// contrast, uneven light) and at half size (blur): for photographs, where time matters less.
+    /// When nothing decodes, try again region by region (a small code in a large frame), on the image
+    /// with its contrast equalised (CLAHE: glare, low contrast, uneven light) and at half size (blur):
+    /// for photographs, where time matters less.
     bool retryHarder = false;
 };
 
