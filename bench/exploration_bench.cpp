@@ -53,14 +53,16 @@ const Frames& frames(const char* variable) {
     f.run = std::move(run).value();
     QFile truthFile(f.run.folder + QStringLiteral("/truth.json"));
     truthFile.open(QIODevice::ReadOnly);
-    const QJsonArray truth = QJsonDocument::fromJson(truthFile.readAll()).object()[QStringLiteral("frames")].toArray();
+    const QJsonArray truth =
+        QJsonDocument::fromJson(truthFile.readAll()).object()[QStringLiteral("frames")].toArray();
     for (std::size_t i = 0; i < f.run.frames.size(); ++i) {
         QFile image(f.run.frames[i].path);
         image.open(QIODevice::ReadOnly);
         f.files.push_back(image.readAll());
-        const cv::Mat grey = cv::imdecode(cv::Mat(1, int(f.files.back().size()), CV_8UC1, f.files.back().data()),
-                                          cv::IMREAD_GRAYSCALE);
-        const bool shows = int(i) < truth.size() && !truth[int(i)][QStringLiteral("codes")].toArray().isEmpty();
+        const cv::Mat grey = cv::imdecode(
+            cv::Mat(1, int(f.files.back().size()), CV_8UC1, f.files.back().data()), cv::IMREAD_GRAYSCALE);
+        const bool shows =
+            int(i) < truth.size() && !truth[int(i)][QStringLiteral("codes")].toArray().isEmpty();
         (shows ? f.withCode : f.withoutCode).push_back(grey);
     }
     const CodeDetector detector;
@@ -123,13 +125,19 @@ void BM_ZxingReaderLike(benchmark::State& state) {
     std::int64_t found = 0;
     for (auto _ : state) {
         const cv::Mat& frame = set[i++ % set.size()];
-        const ZXing::ImageView view(frame.data, frame.cols, frame.rows, ZXing::ImageFormat::Lum, int(frame.step[0]));
+        const ZXing::ImageView view(frame.data, frame.cols, frame.rows, ZXing::ImageFormat::Lum,
+                                    int(frame.step[0]));
         found += std::int64_t(ZXing::ReadBarcodes(view, hints).size());
     }
     state.SetItemsProcessed(state.iterations());
     state.counters["codes_per_frame"] = benchmark::Counter(double(found) / double(state.iterations()));
 }
-BENCHMARK(BM_ZxingReaderLike)->ArgsProduct({{0, 1}, {0, 1, 2}})->ArgNames({"hd", "code"})->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(BM_ZxingReaderLike)
+    ->ArgsProduct({{0, 1}, {0, 1, 2}})
+    ->ArgNames({"hd", "code"})
+    ->Threads(1)
+    ->Threads(2)
+    ->UseRealTime();
 
 /// Reading an image file into grey pixels, what the annotation pays on top of finding the codes.
 void BM_DecodeImageFile(benchmark::State& state) {
@@ -141,8 +149,8 @@ void BM_DecodeImageFile(benchmark::State& state) {
     std::size_t i = std::size_t(state.thread_index()) * 7;
     for (auto _ : state) {
         const QByteArray& file = f.files[i++ % f.files.size()];
-        benchmark::DoNotOptimize(
-            cv::imdecode(cv::Mat(1, int(file.size()), CV_8UC1, const_cast<char*>(file.data())), cv::IMREAD_GRAYSCALE));
+        benchmark::DoNotOptimize(cv::imdecode(
+            cv::Mat(1, int(file.size()), CV_8UC1, const_cast<char*>(file.data())), cv::IMREAD_GRAYSCALE));
     }
     state.SetItemsProcessed(state.iterations());
 }
@@ -172,7 +180,13 @@ void BM_AnnotateRun(benchmark::State& state) {
     state.counters["frames"] = benchmark::Counter(double(frames) / double(state.iterations()));
     state.counters["codes"] = benchmark::Counter(double(codes) / double(state.iterations()));
 }
-BENCHMARK(BM_AnnotateRun)->Arg(0)->Arg(1)->ArgName("hd")->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_AnnotateRun)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("hd")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->UseRealTime();
 
 } // namespace
 

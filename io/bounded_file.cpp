@@ -16,10 +16,8 @@ Result<QByteArray> readBoundedFile(const QString& path, qint64 maxBytes, const Q
         return Error::io(path, QStringLiteral("cannot open: %1").arg(file.errorString()));
     QByteArray data = file.read(maxBytes + 1);
     if (data.size() > maxBytes)
-        return Error{path,
-                     {},
-                     QStringLiteral("is larger than %1 KiB; not %2").arg(maxBytes / 1024).arg(what),
-                     {}};
+        return Error{
+            path, {}, QStringLiteral("is larger than %1 KiB; not %2").arg(maxBytes / 1024).arg(what), {}};
     if (file.error() != QFile::NoError)
         return Error::io(path, QStringLiteral("cannot read: %1").arg(file.errorString()));
     return data;

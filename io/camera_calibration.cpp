@@ -53,8 +53,10 @@ Result<YAML::Node> loadYaml(const QString& path, const QString& what) {
             return Error{path, {}, QStringLiteral("expected a YAML mapping; this is not %1").arg(what), {}};
         return doc;
     } catch (const YAML::Exception& e) {
-        return Error{path, QStringLiteral("line %1").arg(e.mark.line + 1),
-                     QStringLiteral("not valid YAML: %1").arg(QString::fromStdString(e.msg)), {}};
+        return Error{path,
+                     QStringLiteral("line %1").arg(e.mark.line + 1),
+                     QStringLiteral("not valid YAML: %1").arg(QString::fromStdString(e.msg)),
+                     {}};
     }
 }
 
@@ -64,7 +66,8 @@ Result<std::vector<double>> matrixField(const QString& path, const YAML::Node& d
                                         int rows, int cols) {
     const YAML::Node node = doc[field];
     if (!node)
-        return Error{path, QStringLiteral("field '%1'").arg(QLatin1String(field)), QStringLiteral("is missing"), {}};
+        return Error{
+            path, QStringLiteral("field '%1'").arg(QLatin1String(field)), QStringLiteral("is missing"), {}};
     // Copy-constructed, never assigned: assigning a YAML::Node writes into the node it refers to.
     const YAML::Node data = node.IsMap() ? node["data"] : node;
     if (node.IsMap()) {
@@ -73,14 +76,19 @@ Result<std::vector<double>> matrixField(const QString& path, const YAML::Node& d
         const auto r = number(node["rows"]);
         const auto c = number(node["cols"]);
         if (!r || !c)
-            return Error{path, fieldAt(field, node), QStringLiteral("needs whole numbers 'rows' and 'cols'"), {}};
+            return Error{
+                path, fieldAt(field, node), QStringLiteral("needs whole numbers 'rows' and 'cols'"), {}};
         if ((rows && int(*r) != rows) || (cols && int(*c) != cols))
-            return Error{path, fieldAt(field, node),
-                         QStringLiteral("is %1 × %2; expected %3 × %4").arg(*r).arg(*c).arg(rows).arg(cols), {}};
-        if (data.IsSequence() && int(data.size()) != int(*r) * int(*c))
-            return Error{path, fieldAt(field, data),
-                         QStringLiteral("'data' has %1 numbers; rows × cols is %2").arg(data.size()).arg(*r * *c),
+            return Error{path,
+                         fieldAt(field, node),
+                         QStringLiteral("is %1 × %2; expected %3 × %4").arg(*r).arg(*c).arg(rows).arg(cols),
                          {}};
+        if (data.IsSequence() && int(data.size()) != int(*r) * int(*c))
+            return Error{
+                path,
+                fieldAt(field, data),
+                QStringLiteral("'data' has %1 numbers; rows × cols is %2").arg(data.size()).arg(*r * *c),
+                {}};
     }
     if (!data.IsSequence())
         return Error{path, fieldAt(field, data), QStringLiteral("expected a list of numbers"), {}};
@@ -88,20 +96,25 @@ Result<std::vector<double>> matrixField(const QString& path, const YAML::Node& d
     for (std::size_t i = 0; i < data.size(); ++i) {
         const auto v = number(data[i]);
         if (!v)
-            return Error{path, fieldAt(field, data[i]),
-                         QStringLiteral("element %1 is not a finite number").arg(i + 1), {}};
+            return Error{path,
+                         fieldAt(field, data[i]),
+                         QStringLiteral("element %1 is not a finite number").arg(i + 1),
+                         {}};
         values.push_back(*v);
     }
     if (rows && cols && !node.IsMap() && int(values.size()) != rows * cols)
-        return Error{path, fieldAt(field, data),
-                     QStringLiteral("has %1 numbers; expected %2").arg(values.size()).arg(rows * cols), {}};
+        return Error{path,
+                     fieldAt(field, data),
+                     QStringLiteral("has %1 numbers; expected %2").arg(values.size()).arg(rows * cols),
+                     {}};
     return values;
 }
 
 } // namespace
 
 QString toString(DistortionModel model) {
-    return model == DistortionModel::PlumbBob ? QStringLiteral("plumb_bob") : QStringLiteral("rational_polynomial");
+    return model == DistortionModel::PlumbBob ? QStringLiteral("plumb_bob")
+                                              : QStringLiteral("rational_polynomial");
 }
 
 Result<CameraModel> readCameraCalibration(const QString& path) {
@@ -121,11 +134,16 @@ Result<CameraModel> readCameraCalibration(const QString& path) {
     camera.cy = K[5];
     const YAML::Node kNode = doc["camera_matrix"];
     if (!(camera.fx > 0.0) || !(camera.fy > 0.0))
-        return Error{path, fieldAt("camera_matrix", kNode),
-                     QStringLiteral("the focal lengths fx = %1, fy = %2 must be positive").arg(K[0]).arg(K[4]), {}};
+        return Error{
+            path,
+            fieldAt("camera_matrix", kNode),
+            QStringLiteral("the focal lengths fx = %1, fy = %2 must be positive").arg(K[0]).arg(K[4]),
+            {}};
     if (K[3] != 0.0 || K[6] != 0.0 || K[7] != 0.0 || K[8] != 1.0 || std::abs(K[1]) > 1e-6 * camera.fx)
-        return Error{path, fieldAt("camera_matrix", kNode),
-                     QStringLiteral("expected [fx 0 cx; 0 fy cy; 0 0 1] (no skew)"), {}};
+        return Error{path,
+                     fieldAt("camera_matrix", kNode),
+                     QStringLiteral("expected [fx 0 cx; 0 fy cy; 0 0 1] (no skew)"),
+                     {}};
 
     for (const char* field : {"image_width", "image_height"}) {
         const YAML::Node n = doc[field];
@@ -133,7 +151,8 @@ Result<CameraModel> readCameraCalibration(const QString& path) {
             continue; // OpenCV calibrations often leave the size out
         const auto v = number(n);
         if (!v || *v < 1 || *v != std::floor(*v))
-            return Error{path, fieldAt(field, n), QStringLiteral("expected a positive whole number of pixels"), {}};
+            return Error{
+                path, fieldAt(field, n), QStringLiteral("expected a positive whole number of pixels"), {}};
         (field[6] == 'w' ? camera.width : camera.height) = int(*v);
     }
 
@@ -143,7 +162,8 @@ Result<CameraModel> readCameraCalibration(const QString& path) {
         if (name == "rational_polynomial")
             camera.distortionModel = DistortionModel::RationalPolynomial;
         else if (name != "plumb_bob")
-            return Error{path, fieldAt("distortion_model", m),
+            return Error{path,
+                         fieldAt("distortion_model", m),
                          QStringLiteral("“%1” is not supported; expected plumb_bob or rational_polynomial")
                              .arg(QString::fromStdString(name)),
                          {}};
@@ -154,19 +174,20 @@ Result<CameraModel> readCameraCalibration(const QString& path) {
             return d.error();
         camera.distortion = d.value();
         const std::size_t n = camera.distortion.size();
-        const bool fits = camera.distortionModel == DistortionModel::PlumbBob ? (n == 4 || n == 5)
-                                                                              : (n == 8);
+        const bool fits = camera.distortionModel == DistortionModel::PlumbBob ? (n == 4 || n == 5) : (n == 8);
         // OpenCV writes 5 coefficients, or 8 with CALIB_RATIONAL_MODEL, whatever the ROS name says.
         if (n == 8 && camera.distortionModel == DistortionModel::PlumbBob && !doc["distortion_model"])
             camera.distortionModel = DistortionModel::RationalPolynomial;
         else if (!fits)
-            return Error{path, fieldAt("distortion_coefficients", doc["distortion_coefficients"]),
-                         QStringLiteral("has %1 coefficients; %2 takes %3")
-                             .arg(n)
-                             .arg(toString(camera.distortionModel),
-                                  camera.distortionModel == DistortionModel::PlumbBob ? QStringLiteral("4 or 5")
-                                                                                      : QStringLiteral("8")),
-                         {}};
+            return Error{
+                path,
+                fieldAt("distortion_coefficients", doc["distortion_coefficients"]),
+                QStringLiteral("has %1 coefficients; %2 takes %3")
+                    .arg(n)
+                    .arg(toString(camera.distortionModel), camera.distortionModel == DistortionModel::PlumbBob
+                                                               ? QStringLiteral("4 or 5")
+                                                               : QStringLiteral("8")),
+                {}};
     }
     if (doc["projection_matrix"]) {
         auto p = matrixField(path, doc, "projection_matrix", 3, 4);
@@ -183,20 +204,26 @@ Result<CameraRig> readCameraRig(const QString& path) {
     const YAML::Node& doc = loaded.value();
     const YAML::Node mount = doc["camera_in_base"];
     if (!mount || !mount.IsMap())
-        return Error{path, QStringLiteral("field 'camera_in_base'"),
-                     QStringLiteral("is missing; expected camera_in_base: {translation: [x, y, z], quaternion: "
-                                    "[qx, qy, qz, qw]}"),
-                     {}};
+        return Error{
+            path,
+            QStringLiteral("field 'camera_in_base'"),
+            QStringLiteral("is missing; expected camera_in_base: {translation: [x, y, z], quaternion: "
+                           "[qx, qy, qz, qw]}"),
+            {}};
     auto list = [&](const char* field, std::size_t count) -> Result<std::vector<double>> {
         const YAML::Node n = mount[field];
         if (!n || !n.IsSequence() || n.size() != count)
-            return Error{path, fieldAt(field, n ? n : mount),
-                         QStringLiteral("expected a list of %1 numbers").arg(count), {}};
+            return Error{path,
+                         fieldAt(field, n ? n : mount),
+                         QStringLiteral("expected a list of %1 numbers").arg(count),
+                         {}};
         std::vector<double> v;
         for (std::size_t i = 0; i < count; ++i) {
             const auto d = number(n[i]);
             if (!d)
-                return Error{path, fieldAt(field, n[i]), QStringLiteral("element %1 is not a finite number").arg(i + 1),
+                return Error{path,
+                             fieldAt(field, n[i]),
+                             QStringLiteral("element %1 is not a finite number").arg(i + 1),
                              {}};
             v.push_back(*d);
         }
@@ -210,15 +237,19 @@ Result<CameraRig> readCameraRig(const QString& path) {
         return q.error();
     const Eigen::Quaterniond rotation(q.value()[3], q.value()[0], q.value()[1], q.value()[2]);
     if (std::abs(rotation.norm() - 1.0) > 0.01)
-        return Error{path, fieldAt("quaternion", mount["quaternion"]),
-                     QStringLiteral("has length %1, not 1 (order qx, qy, qz, qw)").arg(rotation.norm(), 0, 'g', 4), {}};
+        return Error{
+            path,
+            fieldAt("quaternion", mount["quaternion"]),
+            QStringLiteral("has length %1, not 1 (order qx, qy, qz, qw)").arg(rotation.norm(), 0, 'g', 4),
+            {}};
     CameraRig rig;
     rig.cameraInBase.linear() = rotation.normalized().toRotationMatrix();
     rig.cameraInBase.translation() = Eigen::Vector3d(t.value()[0], t.value()[1], t.value()[2]);
     if (const YAML::Node offset = doc["time_offset_s"]) {
         const auto d = number(offset);
         if (!d)
-            return Error{path, fieldAt("time_offset_s", offset), QStringLiteral("expected a number of seconds"), {}};
+            return Error{
+                path, fieldAt("time_offset_s", offset), QStringLiteral("expected a number of seconds"), {}};
         rig.timeOffsetS = *d;
     }
     return rig;

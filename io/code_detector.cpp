@@ -112,7 +112,8 @@ std::vector<Region> regionsOf(const BlockGrid& grid, int width, int height) {
                 const Region& b = regions[j];
                 if (a[0] < b[0] + b[2] && b[0] < a[0] + a[2] && a[1] < b[1] + b[3] && b[1] < a[1] + a[3]) {
                     const int x = std::min(a[0], b[0]), y = std::min(a[1], b[1]);
-                    const int xe = std::max(a[0] + a[2], b[0] + b[2]), ye = std::max(a[1] + a[3], b[1] + b[3]);
+                    const int xe = std::max(a[0] + a[2], b[0] + b[2]),
+                              ye = std::max(a[1] + a[3], b[1] + b[3]);
                     a = {x, y, xe - x, ye - y};
                     regions.erase(regions.begin() + std::ptrdiff_t(j));
                     merged = true;
@@ -193,8 +194,9 @@ std::optional<Eigen::Vector2d> intersect(const Line& a, const Line& b) {
 /// The points of one side's outer edge: along the side, the image is searched across it for the
 /// outermost rise from the dark code to its light surround; of those, the outermost cluster is kept
 /// (on a timing side the light modules give a rise one module further in).
-std::vector<Eigen::Vector2d> sideEdgePoints(const cv::Mat& grey, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                                            const Eigen::Vector2d& outward, double window) {
+std::vector<Eigen::Vector2d> sideEdgePoints(const cv::Mat& grey, const Eigen::Vector2d& a,
+                                            const Eigen::Vector2d& b, const Eigen::Vector2d& outward,
+                                            double window) {
     constexpr double kStep = 0.25;
     const double length = (b - a).norm();
     if (length < 6.0)
@@ -225,7 +227,8 @@ std::vector<Eigen::Vector2d> sideEdgePoints(const cv::Mat& grey, const Eigen::Ve
         double strongest = 0.0;
         std::vector<double> derivative(static_cast<std::size_t>(steps));
         for (int k = 0; k < steps; ++k) {
-            derivative[std::size_t(k)] = (profile[std::size_t(k) + 2] - profile[std::size_t(k)]) / (2 * kStep);
+            derivative[std::size_t(k)] =
+                (profile[std::size_t(k) + 2] - profile[std::size_t(k)]) / (2 * kStep);
             strongest = std::max(strongest, derivative[std::size_t(k)]);
         }
         if (strongest < 4.0)
@@ -240,7 +243,8 @@ std::vector<Eigen::Vector2d> sideEdgePoints(const cv::Mat& grey, const Eigen::Ve
                 double sum = 0.0, moment = 0.0;
                 for (int j = k; j >= std::max(0, k - reach) && derivative[std::size_t(j)] > 0.25 * d1; --j)
                     sum += derivative[std::size_t(j)], moment += derivative[std::size_t(j)] * j;
-                for (int j = k + 1; j <= std::min(steps - 1, k + reach) && derivative[std::size_t(j)] > 0.25 * d1; ++j)
+                for (int j = k + 1;
+                     j <= std::min(steps - 1, k + reach) && derivative[std::size_t(j)] > 0.25 * d1; ++j)
                     sum += derivative[std::size_t(j)], moment += derivative[std::size_t(j)] * j;
                 const double offset = -window + (moment / sum) * kStep;
                 candidates.push_back({base + offset * outward, offset, d1});
@@ -393,14 +397,14 @@ std::vector<DetectedCode> CodeDetector::detect(const cv::Mat& grey) const {
     for (const Region& r : regions) {
         const Eigen::Vector2d origin(r[0], r[1]);
         if (m_options.dataMatrix || m_options.qr) {
-            const ZXing::ImageView view(grey.ptr<std::uint8_t>(r[1]) + r[0], r[2], r[3], ZXing::ImageFormat::Lum,
-                                        int(grey.step[0]));
+            const ZXing::ImageView view(grey.ptr<std::uint8_t>(r[1]) + r[0], r[2], r[3],
+                                        ZXing::ImageFormat::Lum, int(grey.step[0]));
             for (const ZXing::Result& result : ZXing::ReadBarcodes(view, hints)) {
                 if (!result.isValid())
                     continue;
                 DetectedCode code;
                 code.symbology = result.format() == ZXing::BarcodeFormat::QRCode ? CodeSymbology::Qr
-                                                                                  : CodeSymbology::DataMatrix;
+                                                                                 : CodeSymbology::DataMatrix;
                 const ZXing::ByteArray& bytes = result.bytes();
                 code.text = QByteArray(reinterpret_cast<const char*>(bytes.data()), qsizetype(bytes.size()));
                 code.decoderCorners = fromZxing(result.position());
@@ -508,7 +512,8 @@ bool refineCodeCorners(const cv::Mat& grey, DetectedCode& code) {
     return true;
 }
 
-std::vector<Eigen::Vector2d> undistortPixels(const std::vector<Eigen::Vector2d>& pixels, const CameraModel& camera) {
+std::vector<Eigen::Vector2d> undistortPixels(const std::vector<Eigen::Vector2d>& pixels,
+                                             const CameraModel& camera) {
     if (!camera.hasDistortion() || pixels.empty())
         return pixels;
     std::vector<cv::Point2d> in, out;

@@ -27,8 +27,8 @@ using CodeCorners = std::array<Eigen::Vector2d, 4>;
 /// One code found in a frame.
 struct DetectedCode {
     CodeSymbology symbology = CodeSymbology::DataMatrix;
-    QByteArray text;   ///< the decoded bytes (Data Matrix, QR); empty for a marker
-    int markerId = -1; ///< the ArUco id
+    QByteArray text;            ///< the decoded bytes (Data Matrix, QR); empty for a marker
+    int markerId = -1;          ///< the ArUco id
     CodeCorners corners;        ///< refined to sub-pixel accuracy on the image's edges
     CodeCorners decoderCorners; ///< as the decoder found them (zxing-cpp's are whole pixels)
     bool refined = false;       ///< false when the edges were too weak to fit (corners = decoder's)
@@ -84,6 +84,7 @@ bool refineCodeCorners(const cv::Mat& grey, DetectedCode& code);
 CodeCorners idealCorners(const DetectedCode& code, const CameraModel& camera);
 
 /// Ideal (undistorted) pixels of image pixels.
-std::vector<Eigen::Vector2d> undistortPixels(const std::vector<Eigen::Vector2d>& pixels, const CameraModel& camera);
+std::vector<Eigen::Vector2d> undistortPixels(const std::vector<Eigen::Vector2d>& pixels,
+                                             const CameraModel& camera);
 
 } // namespace waymark

@@ -31,12 +31,15 @@ Result<std::vector<RunFrame>> readImageList(const QString& path, const QString& 
         const QString where = QStringLiteral("line %1").arg(line.number);
         const auto fields = splitFields(line.text);
         if (fields.size() != 2)
-            return Error{path, where, QStringLiteral("expected 'timestamp filename' (found %1 fields)").arg(fields.size()),
+            return Error{path,
+                         where,
+                         QStringLiteral("expected 'timestamp filename' (found %1 fields)").arg(fields.size()),
                          {}};
         double stamp = 0.0;
         const auto [ptr, ec] = std::from_chars(fields[0].data(), fields[0].data() + fields[0].size(), stamp);
         if (ec != std::errc() || ptr != fields[0].data() + fields[0].size() || !std::isfinite(stamp))
-            return Error{path, where,
+            return Error{path,
+                         where,
                          QStringLiteral("“%1” is not a time stamp in seconds")
                              .arg(QString::fromUtf8(fields[0].data(), qsizetype(fields[0].size()))),
                          {}};
@@ -54,8 +57,9 @@ Result<std::vector<RunFrame>> readImageList(const QString& path, const QString& 
 Result<ExplorationRun> readExplorationRun(const QString& folder) {
     const QDir dir(folder);
     if (!dir.exists())
-        return Error::io(folder, QStringLiteral("is not a folder; an exploration run is a folder with camera.yaml, "
-                                                "rig.yaml, trajectory.txt and images.txt"));
+        return Error::io(folder,
+                         QStringLiteral("is not a folder; an exploration run is a folder with camera.yaml, "
+                                        "rig.yaml, trajectory.txt and images.txt"));
     ExplorationRun run;
     run.folder = dir.absolutePath();
     for (const char* name : {"camera.yaml", "rig.yaml", "trajectory.txt", "images.txt"})
@@ -90,18 +94,21 @@ Result<ExplorationRun> readExplorationRun(const QString& folder) {
             ++outside;
         }
     if (outside == int(run.frames.size()))
-        return Error{listPath, {},
-                     QStringLiteral("no image time lies on the path: images %1 to %2 s (with the rig's time offset "
-                                    "%3 s), trajectory.txt %4 to %5 s; check the clocks and time_offset_s")
-                         .arg(run.frames.front().stamp + run.rig.timeOffsetS, 0, 'f', 3)
-                         .arg(run.frames.back().stamp + run.rig.timeOffsetS, 0, 'f', 3)
-                         .arg(run.rig.timeOffsetS)
-                         .arg(run.trajectory.startTime(), 0, 'f', 3)
-                         .arg(run.trajectory.endTime(), 0, 'f', 3),
-                     {}};
+        return Error{
+            listPath,
+            {},
+            QStringLiteral("no image time lies on the path: images %1 to %2 s (with the rig's time offset "
+                           "%3 s), trajectory.txt %4 to %5 s; check the clocks and time_offset_s")
+                .arg(run.frames.front().stamp + run.rig.timeOffsetS, 0, 'f', 3)
+                .arg(run.frames.back().stamp + run.rig.timeOffsetS, 0, 'f', 3)
+                .arg(run.rig.timeOffsetS)
+                .arg(run.trajectory.startTime(), 0, 'f', 3)
+                .arg(run.trajectory.endTime(), 0, 'f', 3),
+            {}};
     if (outside)
-        run.warnings << QStringLiteral("%1: %2 of %3 images (the first on line %4) are outside the path or more "
-                                       "than %5 s from a path sample; they are not used")
+        run.warnings << QStringLiteral(
+                            "%1: %2 of %3 images (the first on line %4) are outside the path or more "
+                            "than %5 s from a path sample; they are not used")
                             .arg(listPath)
                             .arg(outside)
                             .arg(run.frames.size())

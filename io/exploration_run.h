@@ -16,8 +16,8 @@ namespace waymark {
 /// One camera frame of a run: its stamp (on the camera's clock, before the rig's time offset) and file.
 struct RunFrame {
     double stamp = 0.0;
-    QString path;   ///< absolute
-    int line = 0;   ///< its line in images.txt
+    QString path; ///< absolute
+    int line = 0; ///< its line in images.txt
 };
 
 /// An exploration run: a robot guided once through a local map, recording camera frames and its

@@ -11,11 +11,13 @@ RunFindings fuseRunScan(const RunScan& scan, const CameraModel& camera, const Fu
             continue;
         }
         if (code.symbology != CodeSymbology::Aruco && !code.doorplate) {
-            result.unplaced.push_back({code.label(), QStringLiteral("not a doorplate (no vCard with a name)")});
+            result.unplaced.push_back(
+                {code.label(), QStringLiteral("not a doorplate (no vCard with a name)")});
             continue;
         }
         if (code.sightings.empty()) {
-            result.unplaced.push_back({code.label(), QStringLiteral("seen only in frames the path does not cover")});
+            result.unplaced.push_back(
+                {code.label(), QStringLiteral("seen only in frames the path does not cover")});
             continue;
         }
         const auto fused = fuseCodeSightings(code.sightings, code.mounting, code.widthM, camera, options);
@@ -24,10 +26,11 @@ RunFindings fuseRunScan(const RunScan& scan, const CameraModel& camera, const Fu
             for (const CodeSighting& s : code.sightings)
                 small += s.sidePx < options.minSidePx ? 1 : 0;
             result.unplaced.push_back(
-                {code.label(), QStringLiteral("none of its %1 sighting(s) can be trusted (%2 too small, the others too "
-                                              "oblique or not fitting its mounting)")
-                                   .arg(code.sightings.size())
-                                   .arg(small)});
+                {code.label(),
+                 QStringLiteral("none of its %1 sighting(s) can be trusted (%2 too small, the others too "
+                                "oblique or not fitting its mounting)")
+                     .arg(code.sightings.size())
+                     .arg(small)});
             continue;
         }
         CodeFinding f;

@@ -70,10 +70,12 @@ FrameResult processFrame(const RunFrame& frame, const CameraModel& camera, const
 
 /// How fast the code's corners move in the (ideal) image around time t, as the robot moves along its
 /// path (±50 ms), for the code where this sighting's best solution puts it.
-Eigen::Matrix<double, 8, 1> cornerVelocity(const ExplorationRun& run, const CodeSighting& s, double width, double t) {
+Eigen::Matrix<double, 8, 1> cornerVelocity(const ExplorationRun& run, const CodeSighting& s, double width,
+                                           double t) {
     Eigen::Matrix<double, 8, 1> velocity = Eigen::Matrix<double, 8, 1>::Zero();
     constexpr double h = 0.05;
-    const double t0 = std::max(run.trajectory.startTime(), t - h), t1 = std::min(run.trajectory.endTime(), t + h);
+    const double t0 = std::max(run.trajectory.startTime(), t - h),
+                 t1 = std::min(run.trajectory.endTime(), t + h);
     const auto a = run.trajectory.poseAt(t0, 1e9), b = run.trajectory.poseAt(t1, 1e9);
     if (s.candidates.empty() || !a || !b || t1 <= t0)
         return velocity;
@@ -138,7 +140,8 @@ Result<RunScan> scanExplorationRun(const ExplorationRun& run, const ScanOptions&
     std::vector<FrameResult> results(static_cast<std::size_t>(total));
     std::atomic<int> next{0}, done{0};
     std::atomic<bool> cancelled{false};
-    const int threads = options.threads > 0 ? options.threads : std::max(1, int(std::thread::hardware_concurrency()));
+    const int threads =
+        options.threads > 0 ? options.threads : std::max(1, int(std::thread::hardware_concurrency()));
     auto work = [&] {
         for (int i = next++; i < total && !cancelled; i = next++) {
             results[std::size_t(i)] = processFrame(run.frames[std::size_t(i)], run.camera, detector);
@@ -232,8 +235,9 @@ Result<RunScan> scanExplorationRun(const ExplorationRun& run, const ScanOptions&
     }
     for (const ScannedCode& sc : scan.codes) {
         if (sc.widthM <= 0.0)
-            scan.warnings << QStringLiteral("%1 carries no X-WAYMARK-WIDTH-MM and no --code-width-mm or template "
-                                            "width was given: skipped")
+            scan.warnings << QStringLiteral(
+                                 "%1 carries no X-WAYMARK-WIDTH-MM and no --code-width-mm or template "
+                                 "width was given: skipped")
                                  .arg(sc.label());
     }
     return scan;

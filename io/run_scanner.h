@@ -17,9 +17,9 @@ namespace waymark {
 
 /// What a doorplate's code says about itself (its vCard), as far as it says it.
 struct DoorplateIdentity {
-    QString poiId;  ///< X-WAYMARK-POI; empty for a vCard printed by someone else
-    QString mapId;  ///< X-WAYMARK-MAP
-    QString name;   ///< FN
+    QString poiId; ///< X-WAYMARK-POI; empty for a vCard printed by someone else
+    QString mapId; ///< X-WAYMARK-MAP
+    QString name;  ///< FN
     QString department;
     QString room;
     double widthMm = 0.0; ///< X-WAYMARK-WIDTH-MM; 0 when it has none

@@ -40,8 +40,9 @@ std::vector<SquarePoseCandidate> solveSquarePose(const CornerQuad& idealCorners,
         if (c.cameraFromCode.translation().z() > 0)
             result.push_back(c);
     }
-    std::sort(result.begin(), result.end(),
-              [](const SquarePoseCandidate& a, const SquarePoseCandidate& b) { return a.reprojectionPx < b.reprojectionPx; });
+    std::sort(result.begin(), result.end(), [](const SquarePoseCandidate& a, const SquarePoseCandidate& b) {
+        return a.reprojectionPx < b.reprojectionPx;
+    });
     return result;
 }
 

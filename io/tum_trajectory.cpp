@@ -27,7 +27,8 @@ Result<Trajectory> parseTumTrajectory(const QByteArray& text, const QString& pat
         const int n = parseNumbers(line.text, v, 8);
         const QString where = QStringLiteral("line %1").arg(lineNumber);
         if (n != 8)
-            return Error{path, where,
+            return Error{path,
+                         where,
                          n < 0 ? QStringLiteral("not a number: expected 'timestamp tx ty tz qx qy qz qw'")
                                : QStringLiteral("expected 8 numbers 'timestamp tx ty tz qx qy qz qw', "
                                                 "found %1")
@@ -39,11 +40,14 @@ Result<Trajectory> parseTumTrajectory(const QByteArray& text, const QString& pat
         const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
         const double norm = q.norm();
         if (std::abs(norm - 1.0) > 0.01)
-            return Error{path, where,
-                         QStringLiteral("the quaternion (qx qy qz qw) has length %1, not 1").arg(norm, 0, 'g', 4),
-                         {}};
+            return Error{
+                path,
+                where,
+                QStringLiteral("the quaternion (qx qy qz qw) has length %1, not 1").arg(norm, 0, 'g', 4),
+                {}};
         if (!samples.empty() && v[0] <= samples.back().t)
-            return Error{path, where,
+            return Error{path,
+                         where,
                          QStringLiteral("time %1 s does not come after %2 s (line %3): samples must be in "
                                         "increasing time order")
                              .arg(v[0], 0, 'f', 6)
@@ -54,7 +58,9 @@ Result<Trajectory> parseTumTrajectory(const QByteArray& text, const QString& pat
         previousLine = lineNumber;
     }
     if (samples.size() < 2)
-        return Error{path, {}, QStringLiteral("has %1 pose sample(s); a path needs at least 2").arg(samples.size()),
+        return Error{path,
+                     {},
+                     QStringLiteral("has %1 pose sample(s); a path needs at least 2").arg(samples.size()),
                      {}};
     return Trajectory(std::move(samples));
 }

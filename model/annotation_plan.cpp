@@ -83,7 +83,8 @@ QString toString(AnnotationAction action) {
 }
 
 Pose2D poseInFrontOf(const FusedCode& code, double standoff) {
-    return Pose2D{code.position.x() + standoff * std::cos(code.yaw), code.position.y() + standoff * std::sin(code.yaw),
+    return Pose2D{code.position.x() + standoff * std::cos(code.yaw),
+                  code.position.y() + standoff * std::sin(code.yaw),
                   normalizeAngle(code.yaw + std::numbers::pi)};
 }
 
@@ -122,7 +123,7 @@ std::vector<PlannedAnnotation> planAnnotation(const Project& project, const QStr
                 plan.objectId = node->id;
                 plan.name = node->name;
                 const auto it = node->placements.find(mapId);
-                plan.action = it == node->placements.end()      ? AnnotationAction::Created
+                plan.action = it == node->placements.end()        ? AnnotationAction::Created
                               : samePose(*it, placement, options) ? AnnotationAction::Unchanged
                                                                   : AnnotationAction::Moved;
             }
@@ -148,14 +149,16 @@ std::vector<PlannedAnnotation> planAnnotation(const Project& project, const QStr
         if (poi) {
             plan.objectId = poi->id;
             plan.name = poi->name;
-            plan.action = samePose(poi->pose, plan.pose, options) ? AnnotationAction::Unchanged : AnnotationAction::Moved;
+            plan.action = samePose(poi->pose, plan.pose, options) ? AnnotationAction::Unchanged
+                                                                  : AnnotationAction::Moved;
         } else if (f.name.isEmpty()) {
             plan.action = AnnotationAction::Skipped;
             plan.note = QStringLiteral("the code is no doorplate (no vCard with a name)");
         } else if (project.poiByName(f.name) || newNames.contains(f.name)) {
             plan.action = AnnotationAction::Skipped;
             plan.name = f.name;
-            plan.note = QStringLiteral("a POI named “%1” exists on another map; names must be unique").arg(f.name);
+            plan.note =
+                QStringLiteral("a POI named “%1” exists on another map; names must be unique").arg(f.name);
         } else {
             plan.action = AnnotationAction::Created;
             const bool idFree = !f.poiId.isEmpty() && !project.idInUse(f.poiId) && !newIds.contains(f.poiId);
@@ -211,8 +214,8 @@ int applyAnnotation(Document& document, const QString& mapId, const std::vector<
             continue;
         }
         // Moved, or in place with its plate measured (again).
-        if (p->action == AnnotationAction::Moved && document.setProperty(ObjectKind::Poi, p->objectId, Property::Pose,
-                                                                         QVariant::fromValue(p->pose)))
+        if (p->action == AnnotationAction::Moved &&
+            document.setProperty(ObjectKind::Poi, p->objectId, Property::Pose, QVariant::fromValue(p->pose)))
             ++changed;
         const Poi* poi = project.find<Poi>(p->objectId);
         if (poi && poi->plate != plate)

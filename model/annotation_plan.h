@@ -35,14 +35,14 @@ struct PlannedAnnotation {
     ObjectKind objectKind = ObjectKind::Poi; ///< Poi, or SwitchingNode for a marker
     QString objectId;                        ///< the POI or switching node (new ones get ids here)
     QString name;
-    Pose2D pose;  ///< the POI's pose, or the switching node's placement on the map
-    QString note; ///< why it is skipped, or what was adjusted ("0.3 m further out: free space")
+    Pose2D pose;          ///< the POI's pose, or the switching node's placement on the map
+    QString note;         ///< why it is skipped, or what was adjusted ("0.3 m further out: free space")
     bool accepted = true; ///< the user may leave it out
 };
 
 struct AnnotationOptions {
-    double standoffM = 0.6;   ///< a POI stands this far in front of its plate
-    double clearanceM = 0.2;  ///< free space around the POI's position
+    double standoffM = 0.6;  ///< a POI stands this far in front of its plate
+    double clearanceM = 0.2; ///< free space around the POI's position
     double samePositionM = 0.01;
     double sameAngleRad = 0.01;
 };

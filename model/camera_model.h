@@ -29,7 +29,8 @@ struct CameraModel {
     /// The ideal (undistorted) pixel where a point in the camera's optical frame (x right, y down,
     /// z forward) is seen; valid only for z > 0.
     Eigen::Vector2d project(const Eigen::Vector3d& pointInCamera) const {
-        return {fx * pointInCamera.x() / pointInCamera.z() + cx, fy * pointInCamera.y() / pointInCamera.z() + cy};
+        return {fx * pointInCamera.x() / pointInCamera.z() + cx,
+                fy * pointInCamera.y() / pointInCamera.z() + cy};
     }
     /// The unit viewing ray through an ideal pixel.
     Eigen::Vector3d ray(const Eigen::Vector2d& idealPixel) const {

@@ -188,7 +188,8 @@ double viewingAngle(const Eigen::Isometry3d& cameraFromCode) {
 }
 
 std::optional<FusedCode> fuseCodeSightings(const std::vector<CodeSighting>& sightings, CodeMounting mounting,
-                                           double widthM, const CameraModel& camera, const FusionOptions& options) {
+                                           double widthM, const CameraModel& camera,
+                                           const FusionOptions& options) {
     FusedCode fused;
     fused.mounting = mounting;
     fused.verdicts.assign(sightings.size(), SightingVerdict::Used);
@@ -272,7 +273,8 @@ std::optional<FusedCode> fuseCodeSightings(const std::vector<CodeSighting>& sigh
         for (const SquarePoseCandidate& c : s.candidates) {
             const Eigen::Isometry3d codeInMap = s.mapFromCamera * c.cameraFromCode;
             const double yaw = mountedYaw(mounting, codeInMap.linear());
-            const double gap = std::abs(normalizeAngle(yaw - fused.yaw)) + mountingError(mounting, codeInMap.linear());
+            const double gap =
+                std::abs(normalizeAngle(yaw - fused.yaw)) + mountingError(mounting, codeInMap.linear());
             if (gap < bestGap) {
                 bestGap = gap;
                 e.position = codeInMap.translation();

@@ -12,11 +12,11 @@
 namespace waymark {
 
 struct FusionOptions {
-    double maxViewAngleRad = 1.2217; ///< 70°: a code seen more obliquely is not trusted
-    double minSidePx = 18.0;         ///< a code smaller in the image is not trusted
+    double maxViewAngleRad = 1.2217;    ///< 70°: a code seen more obliquely is not trusted
+    double minSidePx = 18.0;            ///< a code smaller in the image is not trusted
     double mountingToleranceRad = 0.35; ///< a pose further from the mounting (20°) is the wrong solution
-    double outlierPx = 3.0;          ///< a sighting whose corners miss by more (RMS) after the fit is dropped
-    double cornerNoisePx = 1.0;      ///< the corners' own noise (one standard deviation)
+    double outlierPx = 3.0;     ///< a sighting whose corners miss by more (RMS) after the fit is dropped
+    double cornerNoisePx = 1.0; ///< the corners' own noise (one standard deviation)
     /// How uncertain a frame's time stamp is against the path (clocks, exposure; one standard deviation).
     /// With the corners' image velocity it gives each sighting an error that moves its four corners
     /// together, which the fit does not hold against the code (a robot driving towards a ceiling marker
@@ -31,7 +31,7 @@ enum class SightingVerdict { Used, TooSmall, TooOblique, WrongMounting, Outlier 
 struct FusedCode {
     CodeMounting mounting = CodeMounting::Wall;
     Eigen::Vector3d position = Eigen::Vector3d::Zero(); ///< the code's centre
-    double yaw = 0.0; ///< wall: the direction its face looks; ceiling: where its printed top points
+    double yaw = 0.0;         ///< wall: the direction its face looks; ceiling: where its printed top points
     double stdXyM = 0.0;      ///< standard deviation of the position in the plane
     double stdThetaRad = 0.0; ///< standard deviation of the yaw
     int used = 0;             ///< the sightings the pose rests on

@@ -12,8 +12,8 @@ constexpr double kMaxHeightM = 0.25;
 } // namespace
 
 std::optional<CodeFix> localizeFromCode(const std::vector<SquarePoseCandidate>& candidates,
-                                        const Eigen::Isometry3d& codeInMap, const Eigen::Isometry3d& cameraInBase,
-                                        bool codeHeightKnown) {
+                                        const Eigen::Isometry3d& codeInMap,
+                                        const Eigen::Isometry3d& cameraInBase, bool codeHeightKnown) {
     struct Option {
         CodeFix fix;
         double score;
@@ -28,14 +28,17 @@ std::optional<CodeFix> localizeFromCode(const std::vector<SquarePoseCandidate>& 
         fix.reprojectionPx = c.reprojectionPx;
         // The heading of the base's x axis projected onto the floor.
         const Eigen::Vector3d forward = base.linear().col(0);
-        fix.pose = Pose2D{base.translation().x(), base.translation().y(), std::atan2(forward.y(), forward.x())};
+        fix.pose =
+            Pose2D{base.translation().x(), base.translation().y(), std::atan2(forward.y(), forward.x())};
         const bool onFloor = !codeHeightKnown || std::abs(fix.heightM) <= kMaxHeightM;
         if (fix.tiltRad <= kMaxTiltRad && onFloor)
-            plausible.push_back({fix, fix.tiltRad / kMaxTiltRad + (codeHeightKnown ? std::abs(fix.heightM) / kMaxHeightM : 0.0)});
+            plausible.push_back({fix, fix.tiltRad / kMaxTiltRad +
+                                          (codeHeightKnown ? std::abs(fix.heightM) / kMaxHeightM : 0.0)});
     }
     if (plausible.empty())
         return std::nullopt;
-    std::sort(plausible.begin(), plausible.end(), [](const Option& a, const Option& b) { return a.score < b.score; });
+    std::sort(plausible.begin(), plausible.end(),
+              [](const Option& a, const Option& b) { return a.score < b.score; });
     CodeFix best = plausible.front().fix;
     if (plausible.size() > 1) {
         const CodeFix& other = plausible[1].fix;

@@ -25,7 +25,7 @@ struct CodeFix {
 /// the IPPE solution that leaves the robot upright (and, when the code's height is known, on the floor).
 /// nullopt when neither solution does (a wrong code pose or a bad detection).
 std::optional<CodeFix> localizeFromCode(const std::vector<SquarePoseCandidate>& candidates,
-                                        const Eigen::Isometry3d& codeInMap, const Eigen::Isometry3d& cameraInBase,
-                                        bool codeHeightKnown);
+                                        const Eigen::Isometry3d& codeInMap,
+                                        const Eigen::Isometry3d& cameraInBase, bool codeHeightKnown);
 
 } // namespace waymark

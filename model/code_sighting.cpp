@@ -31,7 +31,8 @@ double mountingError(CodeMounting mounting, const Eigen::Matrix3d& codeInMap) {
 
 std::array<Eigen::Vector3d, 4> codeCornerPoints(double width) {
     const double h = width / 2.0;
-    return {Eigen::Vector3d(-h, h, 0), Eigen::Vector3d(h, h, 0), Eigen::Vector3d(h, -h, 0), Eigen::Vector3d(-h, -h, 0)};
+    return {Eigen::Vector3d(-h, h, 0), Eigen::Vector3d(h, h, 0), Eigen::Vector3d(h, -h, 0),
+            Eigen::Vector3d(-h, -h, 0)};
 }
 
 } // namespace waymark

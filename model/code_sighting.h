@@ -24,10 +24,10 @@ struct SquarePoseCandidate {
 
 /// One sighting of one code in one frame, with everything the fusion needs.
 struct CodeSighting {
-    int frame = -1;        ///< index into the run's frames
-    double time = 0.0;     ///< on the trajectory's clock
-    CornerQuad corners;    ///< ideal (undistorted) pixels
-    double sidePx = 0.0;   ///< the code's side length in the image
+    int frame = -1;      ///< index into the run's frames
+    double time = 0.0;   ///< on the trajectory's clock
+    CornerQuad corners;  ///< ideal (undistorted) pixels
+    double sidePx = 0.0; ///< the code's side length in the image
     std::vector<SquarePoseCandidate> candidates;
     Eigen::Isometry3d mapFromCamera = Eigen::Isometry3d::Identity(); ///< the robot's pose times the rig's
     /// How fast the code's corners move in the image as the robot moves (pixels a second, x and y of the

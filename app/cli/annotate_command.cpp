@@ -51,7 +51,8 @@ QJsonArray sightingsToJson(const FusedCode& f, const ScannedCode& code, const Ex
                       {QStringLiteral("distance_m"), e.distanceM},
                       {QStringLiteral("view_angle_rad"), e.viewAngleRad}};
         if (std::isfinite(e.position.x()))
-            o.insert(QStringLiteral("single_view"), QJsonArray{e.position.x(), e.position.y(), e.position.z(), e.yaw});
+            o.insert(QStringLiteral("single_view"),
+                     QJsonArray{e.position.x(), e.position.y(), e.position.z(), e.yaw});
         list.append(o);
     }
     return list;
@@ -59,8 +60,9 @@ QJsonArray sightingsToJson(const FusedCode& f, const ScannedCode& code, const Ex
 
 QJsonObject codeToJson(const PlannedAnnotation& plan, const ScannedCode& code) {
     const FusedCode& f = plan.finding.fused;
-    QJsonObject o{{QStringLiteral("kind"), plan.finding.kind == CodeFinding::Kind::Marker ? QStringLiteral("marker")
-                                                                                          : QStringLiteral("doorplate")},
+    QJsonObject o{{QStringLiteral("kind"), plan.finding.kind == CodeFinding::Kind::Marker
+                                               ? QStringLiteral("marker")
+                                               : QStringLiteral("doorplate")},
                   {QStringLiteral("name"), plan.name},
                   {QStringLiteral("x"), f.position.x()},
                   {QStringLiteral("y"), f.position.y()},
@@ -89,18 +91,20 @@ QJsonObject codeToJson(const PlannedAnnotation& plan, const ScannedCode& code) {
 QString describe(const PlannedAnnotation& plan) {
     const FusedCode& f = plan.finding.fused;
     const double deg = 180.0 / std::numbers::pi;
-    QString what = plan.finding.kind == CodeFinding::Kind::Marker
-                       ? QStringLiteral("marker %1 → switching node “%2”").arg(plan.finding.tagId).arg(plan.name)
-                       : QStringLiteral("doorplate “%1” → POI %2").arg(plan.finding.name, plan.objectId);
-    QString line = QStringLiteral("%1: %2\n    code at x %3, y %4, z %5 m, θ %6° (±%7 m, ±%8°, %9 sighting(s))")
-                       .arg(toString(plan.action), what)
-                       .arg(f.position.x(), 0, 'f', 3)
-                       .arg(f.position.y(), 0, 'f', 3)
-                       .arg(f.position.z(), 0, 'f', 3)
-                       .arg(f.yaw * deg, 0, 'f', 1)
-                       .arg(f.stdXyM, 0, 'f', 3)
-                       .arg(f.stdThetaRad * deg, 0, 'f', 2)
-                       .arg(f.used);
+    QString what =
+        plan.finding.kind == CodeFinding::Kind::Marker
+            ? QStringLiteral("marker %1 → switching node “%2”").arg(plan.finding.tagId).arg(plan.name)
+            : QStringLiteral("doorplate “%1” → POI %2").arg(plan.finding.name, plan.objectId);
+    QString line =
+        QStringLiteral("%1: %2\n    code at x %3, y %4, z %5 m, θ %6° (±%7 m, ±%8°, %9 sighting(s))")
+            .arg(toString(plan.action), what)
+            .arg(f.position.x(), 0, 'f', 3)
+            .arg(f.position.y(), 0, 'f', 3)
+            .arg(f.position.z(), 0, 'f', 3)
+            .arg(f.yaw * deg, 0, 'f', 1)
+            .arg(f.stdXyM, 0, 'f', 3)
+            .arg(f.stdThetaRad * deg, 0, 'f', 2)
+            .arg(f.used);
     if (plan.finding.kind == CodeFinding::Kind::Doorplate && plan.action != AnnotationAction::Skipped)
         line += QStringLiteral("\n    POI at x %1, y %2 m, θ %3°")
                     .arg(plan.pose.x, 0, 'f', 3)
@@ -117,38 +121,45 @@ int runAnnotate(const QStringList& args) {
     QCommandLineParser parser;
     const QCommandLineOption map(QStringLiteral("map"), QStringLiteral("The local map the run explored."),
                                  QStringLiteral("map-id"));
-    const QCommandLineOption runDir(QStringLiteral("run"),
-                                    QStringLiteral("The exploration run: a folder with camera.yaml, rig.yaml, "
-                                                   "trajectory.txt and images.txt."),
-                                    QStringLiteral("dir"));
+    const QCommandLineOption runDir(
+        QStringLiteral("run"),
+        QStringLiteral("The exploration run: a folder with camera.yaml, rig.yaml, "
+                       "trajectory.txt and images.txt."),
+        QStringLiteral("dir"));
     const QCommandLineOption codeWidth(QStringLiteral("code-width-mm"),
                                        QStringLiteral("The printed width of codes that do not carry "
                                                       "X-WAYMARK-WIDTH-MM (default: the project's doorplate "
                                                       "template, else such codes are skipped)."),
                                        QStringLiteral("mm"));
-    const QCommandLineOption markerWidth(QStringLiteral("marker-width-mm"),
-                                         QStringLiteral("The printed width of the ceiling markers (default 200)."),
-                                         QStringLiteral("mm"), QStringLiteral("200"));
+    const QCommandLineOption markerWidth(
+        QStringLiteral("marker-width-mm"),
+        QStringLiteral("The printed width of the ceiling markers (default 200)."), QStringLiteral("mm"),
+        QStringLiteral("200"));
     const QCommandLineOption dictionary(QStringLiteral("dictionary"),
                                         QStringLiteral("The markers' ArUco dictionary (default 4x4_50)."),
                                         QStringLiteral("name"), QStringLiteral("4x4_50"));
-    const QCommandLineOption standoff(QStringLiteral("standoff"),
-                                      QStringLiteral("How far in front of its plate a POI stands (default 0.6 m)."),
-                                      QStringLiteral("m"), QStringLiteral("0.6"));
-    const QCommandLineOption save(QStringLiteral("save"), QStringLiteral("Write the changes into the project file."));
+    const QCommandLineOption standoff(
+        QStringLiteral("standoff"),
+        QStringLiteral("How far in front of its plate a POI stands (default 0.6 m)."), QStringLiteral("m"),
+        QStringLiteral("0.6"));
+    const QCommandLineOption save(QStringLiteral("save"),
+                                  QStringLiteral("Write the changes into the project file."));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the result as JSON."));
-    const QCommandLineOption details(QStringLiteral("details"),
-                                     QStringLiteral("With --json: every sighting of every code, with its single-view "
-                                                    "estimate and what became of it."));
+    const QCommandLineOption details(
+        QStringLiteral("details"),
+        QStringLiteral("With --json: every sighting of every code, with its single-view "
+                       "estimate and what became of it."));
     parser.addOptions({map, runDir, codeWidth, markerWidth, dictionary, standoff, save, json, details});
-    parser.addPositionalArgument(QStringLiteral("project"), QStringLiteral("A Waymark project file (.waymark)."));
+    parser.addPositionalArgument(QStringLiteral("project"),
+                                 QStringLiteral("A Waymark project file (.waymark)."));
     if (auto code = parseArguments(
             parser, "annotate",
-            QStringLiteral("Places the POIs and switching nodes of a local map from an exploration run: every "
-                           "doorplate (Data Matrix or QR vCard) and ceiling marker (ArUco) the camera saw is "
-                           "located from all its sightings and the robot's path; a known doorplate moves its "
-                           "POI, an unknown one creates a POI named from its vCard, a marker places its tag's "
-                           "switching node. Without --save nothing is written."),
+            QStringLiteral(
+                "Places the POIs and switching nodes of a local map from an exploration run: every "
+                "doorplate (Data Matrix or QR vCard) and ceiling marker (ArUco) the camera saw is "
+                "located from all its sightings and the robot's path; a known doorplate moves its "
+                "POI, an unknown one creates a POI named from its vCard, a marker places its tag's "
+                "switching node. Without --save nothing is written."),
             args, 1))
         return *code;
     if (!parser.isSet(map) || !parser.isSet(runDir)) {
@@ -192,7 +203,8 @@ int runAnnotate(const QStringList& args) {
         err() << "waymark annotate: the project has no map “" << mapId << "”\n";
         return Failed;
     }
-    scanOptions.fallbackCodeWidthMm = fallbackWidth > 0 ? fallbackWidth : projectTemplateCodeWidthMm(loaded->project);
+    scanOptions.fallbackCodeWidthMm =
+        fallbackWidth > 0 ? fallbackWidth : projectTemplateCodeWidthMm(loaded->project);
 
     auto run = readExplorationRun(parser.value(runDir));
     if (!run) {
@@ -232,12 +244,14 @@ int runAnnotate(const QStringList& args) {
             const ScannedCode& code = scan.codes[std::size_t(findings.scanIndex[i])];
             QJsonObject o = codeToJson(plans[i], code);
             if (parser.isSet(details))
-                o.insert(QStringLiteral("sighting_details"), sightingsToJson(plans[i].finding.fused, code, run.value()));
+                o.insert(QStringLiteral("sighting_details"),
+                         sightingsToJson(plans[i].finding.fused, code, run.value()));
             codes.append(o);
         }
         QJsonArray unplaced;
         for (const UnplacedCode& u : findings.unplaced)
-            unplaced.append(QJsonObject{{QStringLiteral("code"), u.label}, {QStringLiteral("reason"), u.reason}});
+            unplaced.append(
+                QJsonObject{{QStringLiteral("code"), u.label}, {QStringLiteral("reason"), u.reason}});
         QJsonArray warnings;
         for (const QString& w : run.value().warnings + scan.warnings)
             warnings.append(w);
@@ -252,8 +266,9 @@ int runAnnotate(const QStringList& args) {
             {QStringLiteral("warnings"), warnings},
             {QStringLiteral("saved"), parser.isSet(save) && changed > 0},
             // CPU seconds over all threads: reading and decoding the image files, finding the codes.
-            {QStringLiteral("cpu_seconds"), QJsonObject{{QStringLiteral("image_decoding"), scan.decodeSeconds},
-                                                        {QStringLiteral("detection"), scan.detectSeconds}}},
+            {QStringLiteral("cpu_seconds"),
+             QJsonObject{{QStringLiteral("image_decoding"), scan.decodeSeconds},
+                         {QStringLiteral("detection"), scan.detectSeconds}}},
             {QStringLiteral("seconds"), seconds}};
         out() << QJsonDocument(root).toJson(QJsonDocument::Indented);
     } else {

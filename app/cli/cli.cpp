@@ -29,7 +29,8 @@ const std::vector<Command>& commands() {
         {"align", "Place each floor's maps in one frame from their shared tags", runAlign},
         {"annotate", "Place a map's POIs and switching nodes from an exploration run's camera frames",
          runAnnotate},
-        {"decode", "Every Data Matrix, QR code and ArUco marker in images, with sub-pixel corners", runDecode},
+        {"decode", "Every Data Matrix, QR code and ArUco marker in images, with sub-pixel corners",
+         runDecode},
         {"localize", "A robot's pose on the map from the known codes its camera sees", runLocalize},
     };
     return table;

@@ -37,10 +37,11 @@ int runDecode(const QStringList& args) {
                                  QStringLiteral("<image>..."));
     if (auto code = parseArguments(
             parser, "decode",
-            QStringLiteral("Prints every Data Matrix, QR code and ArUco marker in each image: its text (or "
-                           "marker id), its symbology and its four corners refined to sub-pixel accuracy "
-                           "(top-left, top-right, bottom-right, bottom-left of the symbol as printed, in image "
-                           "pixels with pixel centres at whole numbers). Exit 1 when an image shows no code."),
+            QStringLiteral(
+                "Prints every Data Matrix, QR code and ArUco marker in each image: its text (or "
+                "marker id), its symbology and its four corners refined to sub-pixel accuracy "
+                "(top-left, top-right, bottom-right, bottom-left of the symbol as printed, in image "
+                "pixels with pixel centres at whole numbers). Exit 1 when an image shows no code."),
             args, -1))
         return *code;
     const QStringList images = parser.positionalArguments();
@@ -51,7 +52,8 @@ int runDecode(const QStringList& args) {
     DetectorOptions options;
     options.prefilter = false; // a photograph: search everywhere, and try harder
     options.retryHarder = true;
-    options.arucoDictionary = parser.value(dictionary) == QLatin1String("none") ? QString() : parser.value(dictionary);
+    options.arucoDictionary =
+        parser.value(dictionary) == QLatin1String("none") ? QString() : parser.value(dictionary);
     if (!options.arucoDictionary.isEmpty() && !findArucoDictionary(options.arucoDictionary)) {
         err() << "waymark decode: unknown ArUco dictionary " << options.arucoDictionary << '\n';
         return UsageOrIo;
@@ -66,8 +68,9 @@ int runDecode(const QStringList& args) {
         if (file.open(QIODevice::ReadOnly)) {
             const QByteArray bytes = file.readAll();
             try {
-                grey = cv::imdecode(cv::Mat(1, int(bytes.size()), CV_8UC1, const_cast<char*>(bytes.constData())),
-                                    cv::IMREAD_GRAYSCALE);
+                grey =
+                    cv::imdecode(cv::Mat(1, int(bytes.size()), CV_8UC1, const_cast<char*>(bytes.constData())),
+                                 cv::IMREAD_GRAYSCALE);
             } catch (const cv::Exception&) {
                 grey.release();
             }
@@ -93,9 +96,10 @@ int runDecode(const QStringList& args) {
             found.append(o);
             if (!parser.isSet(json)) {
                 out() << path << ": " << toString(c.symbology) << ' '
-                      << (c.symbology == CodeSymbology::Aruco ? QStringLiteral("id %1").arg(c.markerId)
-                                                              : QString::fromUtf8(c.text).replace(QLatin1String("\r\n"),
-                                                                                                  QLatin1String(" | ")))
+                      << (c.symbology == CodeSymbology::Aruco
+                              ? QStringLiteral("id %1").arg(c.markerId)
+                              : QString::fromUtf8(c.text).replace(QLatin1String("\r\n"),
+                                                                  QLatin1String(" | ")))
                       << '\n';
                 out() << "  corners";
                 for (const Eigen::Vector2d& p : c.corners)
@@ -111,7 +115,8 @@ int runDecode(const QStringList& args) {
                                    {QStringLiteral("codes"), found}});
     }
     if (parser.isSet(json))
-        out() << QJsonDocument(QJsonObject{{QStringLiteral("images"), results}}).toJson(QJsonDocument::Indented);
+        out() << QJsonDocument(QJsonObject{{QStringLiteral("images"), results}})
+                     .toJson(QJsonDocument::Indented);
     out().flush();
     return exitCode;
 }

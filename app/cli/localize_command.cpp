@@ -65,11 +65,14 @@ int runLocalize(const QStringList& args) {
     QCommandLineParser parser;
     const QCommandLineOption runDir(QStringLiteral("run"), QStringLiteral("An exploration run folder."),
                                     QStringLiteral("dir"));
-    const QCommandLineOption image(QStringLiteral("image"), QStringLiteral("One frame (PNG or JPEG) instead of a run."),
+    const QCommandLineOption image(QStringLiteral("image"),
+                                   QStringLiteral("One frame (PNG or JPEG) instead of a run."),
                                    QStringLiteral("file"));
-    const QCommandLineOption camera(QStringLiteral("camera"), QStringLiteral("The camera calibration of --image."),
+    const QCommandLineOption camera(QStringLiteral("camera"),
+                                    QStringLiteral("The camera calibration of --image."),
                                     QStringLiteral("yaml"));
-    const QCommandLineOption rig(QStringLiteral("rig"), QStringLiteral("The camera mounting of --image (rig.yaml)."),
+    const QCommandLineOption rig(QStringLiteral("rig"),
+                                 QStringLiteral("The camera mounting of --image (rig.yaml)."),
                                  QStringLiteral("yaml"));
     const QCommandLineOption codeWidth(QStringLiteral("code-width-mm"),
                                        QStringLiteral("The printed width of codes that do not carry one."),
@@ -79,13 +82,15 @@ int runLocalize(const QStringList& args) {
                                          QStringLiteral("mm"), QStringLiteral("200"));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the result as JSON."));
     parser.addOptions({runDir, image, camera, rig, codeWidth, markerWidth, json});
-    parser.addPositionalArgument(QStringLiteral("project"), QStringLiteral("A Waymark project file (.waymark)."));
+    parser.addPositionalArgument(QStringLiteral("project"),
+                                 QStringLiteral("A Waymark project file (.waymark)."));
     if (auto code = parseArguments(
             parser, "localize",
-            QStringLiteral("The robot's pose on the map of each known code it sees (a POI's measured doorplate, "
-                           "a switching node's ceiling marker), frame by frame: the re-localization a robot "
-                           "needs after a switching node. With --run, every frame of an exploration run (and "
-                           "the difference to the run's own path); with --image, --camera and --rig, one frame."),
+            QStringLiteral(
+                "The robot's pose on the map of each known code it sees (a POI's measured doorplate, "
+                "a switching node's ceiling marker), frame by frame: the re-localization a robot "
+                "needs after a switching node. With --run, every frame of an exploration run (and "
+                "the difference to the run's own path); with --image, --camera and --rig, one frame."),
             args, 1))
         return *code;
     const bool single = parser.isSet(image);
@@ -164,7 +169,8 @@ int runLocalize(const QStringList& args) {
         const auto known = knownPoses(loaded->project, code);
         for (const CodeSighting& s : code.sightings)
             for (const KnownCode& k : known) {
-                const auto fix = localizeFromCode(s.candidates, k.codeInMap, run.rig.cameraInBase, k.heightKnown);
+                const auto fix =
+                    localizeFromCode(s.candidates, k.codeInMap, run.rig.cameraInBase, k.heightKnown);
                 if (!fix)
                     continue;
                 Fix f{s.frame, k.mapId, k.label, *fix, std::nullopt};
@@ -175,7 +181,8 @@ int runLocalize(const QStringList& args) {
                 fixes.push_back(f);
             }
     }
-    std::stable_sort(fixes.begin(), fixes.end(), [](const Fix& a, const Fix& b) { return a.frame < b.frame; });
+    std::stable_sort(fixes.begin(), fixes.end(),
+                     [](const Fix& a, const Fix& b) { return a.frame < b.frame; });
 
     if (parser.isSet(json)) {
         QJsonArray frames;
@@ -208,7 +215,8 @@ int runLocalize(const QStringList& args) {
             entries.append(o);
         }
         flush();
-        out() << QJsonDocument(QJsonObject{{QStringLiteral("frames"), frames}}).toJson(QJsonDocument::Indented);
+        out()
+            << QJsonDocument(QJsonObject{{QStringLiteral("frames"), frames}}).toJson(QJsonDocument::Indented);
     } else {
         for (const Fix& f : fixes)
             out() << QStringLiteral("%1: map %2 x %3 m, y %4 m, θ %5° from %6 (reprojection %7 px%8%9)\n")
@@ -219,8 +227,9 @@ int runLocalize(const QStringList& args) {
                          .arg(f.fix.pose.theta * 180 / std::numbers::pi, 0, 'f', 1)
                          .arg(f.label)
                          .arg(f.fix.reprojectionPx, 0, 'f', 2)
-                         .arg(f.pathErrorM ? QStringLiteral(", %1 m from the path").arg(*f.pathErrorM, 0, 'f', 3)
-                                           : QString())
+                         .arg(f.pathErrorM
+                                  ? QStringLiteral(", %1 m from the path").arg(*f.pathErrorM, 0, 'f', 3)
+                                  : QString())
                          .arg(f.fix.ambiguous ? QStringLiteral(", ambiguous") : QString());
         if (fixes.empty())
             out() << "no known code seen\n";

@@ -40,7 +40,8 @@ AnnotateRunDialog::AnnotateRunDialog(MainWindow* window)
     auto* form = new QFormLayout;
     auto* folderRow = new QHBoxLayout;
     m_folder = new QLineEdit;
-    m_folder->setPlaceholderText(QStringLiteral("folder with camera.yaml, rig.yaml, trajectory.txt, images.txt"));
+    m_folder->setPlaceholderText(
+        QStringLiteral("folder with camera.yaml, rig.yaml, trajectory.txt, images.txt"));
     auto* browse = new QPushButton(QStringLiteral("Browse…"));
     folderRow->addWidget(m_folder, 1);
     folderRow->addWidget(browse);
@@ -58,7 +59,8 @@ AnnotateRunDialog::AnnotateRunDialog(MainWindow* window)
     m_codeWidth->setSuffix(QStringLiteral(" mm"));
     m_codeWidth->setSpecialValueText(QStringLiteral("none: skip codes without a width"));
     m_codeWidth->setValue(projectTemplateCodeWidthMm(project));
-    m_codeWidth->setToolTip(QStringLiteral("The printed width of codes that do not carry X-WAYMARK-WIDTH-MM"));
+    m_codeWidth->setToolTip(
+        QStringLiteral("The printed width of codes that do not carry X-WAYMARK-WIDTH-MM"));
     form->addRow(QStringLiteral("Width of codes without one:"), m_codeWidth);
     m_markerWidth = new QDoubleSpinBox;
     m_markerWidth->setRange(10, 2000);
@@ -88,9 +90,10 @@ AnnotateRunDialog::AnnotateRunDialog(MainWindow* window)
     layout->addWidget(m_summary);
 
     m_table = new QTableWidget(0, ColumnCount);
-    m_table->setHorizontalHeaderLabels({QStringLiteral("Use"), QStringLiteral("Code"), QStringLiteral("Action"),
-                                        QStringLiteral("POI / node"), QStringLiteral("Sightings"),
-                                        QStringLiteral("± m / °"), QStringLiteral("Note")});
+    m_table->setHorizontalHeaderLabels({QStringLiteral("Use"), QStringLiteral("Code"),
+                                        QStringLiteral("Action"), QStringLiteral("POI / node"),
+                                        QStringLiteral("Sightings"), QStringLiteral("± m / °"),
+                                        QStringLiteral("Note")});
     m_table->horizontalHeader()->setStretchLastSection(true);
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->verticalHeader()->hide();
@@ -103,7 +106,8 @@ AnnotateRunDialog::AnnotateRunDialog(MainWindow* window)
     resize(860, 560);
 
     connect(browse, &QPushButton::clicked, this, [this] {
-        const QString dir = QFileDialog::getExistingDirectory(this, QStringLiteral("Exploration run"), m_folder->text());
+        const QString dir =
+            QFileDialog::getExistingDirectory(this, QStringLiteral("Exploration run"), m_folder->text());
         if (!dir.isEmpty())
             m_folder->setText(dir);
     });
@@ -176,8 +180,9 @@ void AnnotateRunDialog::scan(const QString& folder, const QString& mapId) {
             return !m_cancel.load();
         });
         if (!scanned) {
-            outcome->error = scanned.error().message == QLatin1String("cancelled") ? QStringLiteral("Cancelled.")
-                                                                                   : scanned.error().toString();
+            outcome->error = scanned.error().message == QLatin1String("cancelled")
+                                 ? QStringLiteral("Cancelled.")
+                                 : scanned.error().toString();
             return;
         }
         outcome->findings = fuseRunScan(scanned.value(), run.value().camera);
@@ -191,7 +196,8 @@ void AnnotateRunDialog::scan(const QString& folder, const QString& mapId) {
         if (m_total > 0) {
             m_progress->setRange(0, m_total);
             m_progress->setValue(m_done);
-            m_summary->setText(QStringLiteral("Scanning frame %1 of %2…").arg(m_done.load()).arg(m_total.load()));
+            m_summary->setText(
+                QStringLiteral("Scanning frame %1 of %2…").arg(m_done.load()).arg(m_total.load()));
         }
     });
     ticker->start();
@@ -262,12 +268,15 @@ void AnnotateRunDialog::fillTable() {
                          new QTableWidgetItem(marker ? QStringLiteral("marker %1").arg(p.finding.tagId)
                                                      : QStringLiteral("doorplate “%1”").arg(p.finding.name)));
         m_table->setItem(row, Action, new QTableWidgetItem(toString(p.action)));
-        m_table->setItem(row, Object, new QTableWidgetItem(p.objectId.isEmpty() ? QString()
-                                                                                : QStringLiteral("%1 (%2)").arg(p.name, p.objectId)));
+        m_table->setItem(row, Object,
+                         new QTableWidgetItem(p.objectId.isEmpty()
+                                                  ? QString()
+                                                  : QStringLiteral("%1 (%2)").arg(p.name, p.objectId)));
         m_table->setItem(row, Sightings, new QTableWidgetItem(QString::number(p.finding.fused.used)));
-        m_table->setItem(row, Spread, new QTableWidgetItem(QStringLiteral("%1 / %2")
-                                                               .arg(p.finding.fused.stdXyM, 0, 'f', 3)
-                                                               .arg(p.finding.fused.stdThetaRad * deg, 0, 'f', 2)));
+        m_table->setItem(row, Spread,
+                         new QTableWidgetItem(QStringLiteral("%1 / %2")
+                                                  .arg(p.finding.fused.stdXyM, 0, 'f', 3)
+                                                  .arg(p.finding.fused.stdThetaRad * deg, 0, 'f', 2)));
         m_table->setItem(row, Note, new QTableWidgetItem(p.note));
         for (int c = Code; c < ColumnCount; ++c)
             m_table->item(row, c)->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
@@ -308,7 +317,8 @@ void AnnotateRunDialog::showOverlay() {
         c.radius = 2.0 * f.stdXyM * perMetre;
         c.marker = p.finding.kind == CodeFinding::Kind::Marker;
         c.label = c.marker ? QStringLiteral("tag %1").arg(p.finding.tagId) : p.finding.name;
-        c.accepted = p.accepted && (p.action == AnnotationAction::Created || p.action == AnnotationAction::Moved);
+        c.accepted =
+            p.accepted && (p.action == AnnotationAction::Created || p.action == AnnotationAction::Moved);
         c.hasPoi = !c.marker && p.action != AnnotationAction::Skipped;
         c.poi = scene->toScene({p.pose.x, p.pose.y});
         overlay.codes.push_back(c);

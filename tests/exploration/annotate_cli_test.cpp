@@ -37,8 +37,8 @@ Outcome runProgram(const QString& program, const QStringList& args, int timeoutM
     p.start(program, args);
     if (!p.waitForFinished(timeoutMs))
         return {};
-    return {p.exitStatus() == QProcess::CrashExit ? -2 : p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()),
-            QString::fromUtf8(p.readAllStandardError())};
+    return {p.exitStatus() == QProcess::CrashExit ? -2 : p.exitCode(),
+            QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
 }
 
 Outcome runWaymark(const QStringList& args) {
@@ -76,15 +76,17 @@ const QString& simulatedRun() {
     static QTemporaryDir dir;
     static const QString run = [] {
         const QString out = dir.filePath(QStringLiteral("run"));
-        const Outcome sim = runProgram(QStringLiteral(WAYMARK_EXPLORE_SIM),
-                                   {QStringLiteral("--project"), test::sourcePath(QStringLiteral("resources/demo/bispebjerg.waymark")),
-                                    QStringLiteral("--map"), QStringLiteral("icu"), QStringLiteral("--out"), out,
-                                    // Plates a robot can read from a metre: a 1280 × 800 camera, codes
-                                    // of the name and the Waymark fields (44 × 44 modules at 150 mm).
-                                    QStringLiteral("--resolution"), QStringLiteral("1280x800"),
-                                    QStringLiteral("--payload"), QStringLiteral("compact"), QStringLiteral("--fps"),
-                                    QStringLiteral("5"), QStringLiteral("--jitter"), QStringLiteral("0.1"),
-                                    QStringLiteral("--drift"), QStringLiteral("--seed"), QStringLiteral("7")});
+        const Outcome sim =
+            runProgram(QStringLiteral(WAYMARK_EXPLORE_SIM),
+                       {QStringLiteral("--project"),
+                        test::sourcePath(QStringLiteral("resources/demo/bispebjerg.waymark")),
+                        QStringLiteral("--map"), QStringLiteral("icu"), QStringLiteral("--out"), out,
+                        // Plates a robot can read from a metre: a 1280 × 800 camera, codes
+                        // of the name and the Waymark fields (44 × 44 modules at 150 mm).
+                        QStringLiteral("--resolution"), QStringLiteral("1280x800"),
+                        QStringLiteral("--payload"), QStringLiteral("compact"), QStringLiteral("--fps"),
+                        QStringLiteral("5"), QStringLiteral("--jitter"), QStringLiteral("0.1"),
+                        QStringLiteral("--drift"), QStringLiteral("--seed"), QStringLiteral("7")});
         EXPECT_EQ(sim.exitCode, 0) << sim.err.toStdString();
         return out;
     }();
@@ -111,8 +113,9 @@ TEST(AnnotateCli, PlacesEveryVisibleDoorplateOfASimulatedRunWithinTheAccuracyTar
     QTemporaryDir dir;
     const QString project = demoWithoutPois(dir, QStringLiteral("icu"));
     const QByteArray before = test::readFile(project);
-    const Outcome dry = runWaymark({QStringLiteral("annotate"), project, QStringLiteral("--map"), QStringLiteral("icu"),
-                             QStringLiteral("--run"), run, QStringLiteral("--json")});
+    const Outcome dry =
+        runWaymark({QStringLiteral("annotate"), project, QStringLiteral("--map"), QStringLiteral("icu"),
+                    QStringLiteral("--run"), run, QStringLiteral("--json")});
     ASSERT_EQ(dry.exitCode, 0) << dry.err.toStdString();
     EXPECT_EQ(test::readFile(project), before); // without --save nothing is written
     const QJsonObject result = parse(dry.out);
@@ -129,8 +132,9 @@ TEST(AnnotateCli, PlacesEveryVisibleDoorplateOfASimulatedRunWithinTheAccuracyTar
         const QJsonObject* match = nullptr;
         QJsonObject found;
         for (const QJsonValue& c : result[QStringLiteral("codes")].toArray()) {
-            const bool same = isPlate ? c[QStringLiteral("text")].toString() == t[QStringLiteral("text")].toString()
-                                      : c[QStringLiteral("tag")].toInt(-1) == t[QStringLiteral("tag")].toInt(-2);
+            const bool same =
+                isPlate ? c[QStringLiteral("text")].toString() == t[QStringLiteral("text")].toString()
+                        : c[QStringLiteral("tag")].toInt(-1) == t[QStringLiteral("tag")].toInt(-2);
             if (same) {
                 found = c.toObject();
                 match = &found;
@@ -138,21 +142,26 @@ TEST(AnnotateCli, PlacesEveryVisibleDoorplateOfASimulatedRunWithinTheAccuracyTar
         }
         if (isPlate && framesSeen.value(t[QStringLiteral("text")].toString()) >= 3) {
             ++doorplates;
-            ASSERT_TRUE(match) << "doorplate of " << t[QStringLiteral("poi")].toString().toStdString() << " not placed";
+            ASSERT_TRUE(match) << "doorplate of " << t[QStringLiteral("poi")].toString().toStdString()
+                               << " not placed";
             EXPECT_EQ(found[QStringLiteral("action")].toString(), QStringLiteral("created"));
             EXPECT_EQ(found[QStringLiteral("poi")].toString(), t[QStringLiteral("poi")].toString());
         }
         if (!match)
             continue;
-        const double e = std::hypot(found[QStringLiteral("x")].toDouble() - t[QStringLiteral("x")].toDouble(),
-                                    found[QStringLiteral("y")].toDouble() - t[QStringLiteral("y")].toDouble());
+        const double e =
+            std::hypot(found[QStringLiteral("x")].toDouble() - t[QStringLiteral("x")].toDouble(),
+                       found[QStringLiteral("y")].toDouble() - t[QStringLiteral("y")].toDouble());
         positionErrors.push_back(e);
-        worstYaw = std::max(worstYaw, yawError(found[QStringLiteral("theta")].toDouble(), t[QStringLiteral("theta")].toDouble()));
+        worstYaw = std::max(worstYaw, yawError(found[QStringLiteral("theta")].toDouble(),
+                                               t[QStringLiteral("theta")].toDouble()));
         EXPECT_NEAR(found[QStringLiteral("z")].toDouble(), t[QStringLiteral("z")].toDouble(), 0.1);
         if (isPlate) {
             const QJsonArray pose = found[QStringLiteral("poi_pose")].toArray();
             const QJsonArray truePose = t[QStringLiteral("poi_pose")].toArray();
-            EXPECT_LT(std::hypot(pose[0].toDouble() - truePose[0].toDouble(), pose[1].toDouble() - truePose[1].toDouble()), 0.2);
+            EXPECT_LT(std::hypot(pose[0].toDouble() - truePose[0].toDouble(),
+                                 pose[1].toDouble() - truePose[1].toDouble()),
+                      0.2);
         }
     }
     EXPECT_GE(doorplates, 1);
@@ -163,8 +172,9 @@ TEST(AnnotateCli, PlacesEveryVisibleDoorplateOfASimulatedRunWithinTheAccuracyTar
     EXPECT_LE(worstYaw, 0.03);
 
     // Saved: the POIs are back, with their plates, and a robot seeing a plate knows where it is.
-    const Outcome saved = runWaymark({QStringLiteral("annotate"), project, QStringLiteral("--map"), QStringLiteral("icu"),
-                               QStringLiteral("--run"), run, QStringLiteral("--save")});
+    const Outcome saved =
+        runWaymark({QStringLiteral("annotate"), project, QStringLiteral("--map"), QStringLiteral("icu"),
+                    QStringLiteral("--run"), run, QStringLiteral("--save")});
     ASSERT_EQ(saved.exitCode, 0) << saved.err.toStdString();
     const QJsonObject reopened = parse(QString::fromUtf8(test::readFile(project)));
     int onIcu = 0;
@@ -176,12 +186,14 @@ TEST(AnnotateCli, PlacesEveryVisibleDoorplateOfASimulatedRunWithinTheAccuracyTar
     EXPECT_EQ(onIcu, doorplates);
     EXPECT_EQ(runWaymark({QStringLiteral("validate"), project}).exitCode, 0);
 
-    const Outcome localized = runWaymark({QStringLiteral("localize"), project, QStringLiteral("--run"), run, QStringLiteral("--json")});
+    const Outcome localized = runWaymark(
+        {QStringLiteral("localize"), project, QStringLiteral("--run"), run, QStringLiteral("--json")});
     ASSERT_EQ(localized.exitCode, 0) << localized.err.toStdString();
     std::vector<double> pathErrors;
     for (const QJsonValue& frame : parse(localized.out)[QStringLiteral("frames")].toArray())
         for (const QJsonValue& fix : frame[QStringLiteral("fixes")].toArray())
-            if (fix[QStringLiteral("map")].toString() == QLatin1String("icu") && !fix[QStringLiteral("ambiguous")].toBool())
+            if (fix[QStringLiteral("map")].toString() == QLatin1String("icu") &&
+                !fix[QStringLiteral("ambiguous")].toBool())
                 pathErrors.push_back(fix[QStringLiteral("path_error_m")].toDouble());
     ASSERT_FALSE(pathErrors.empty());
     std::sort(pathErrors.begin(), pathErrors.end());
@@ -198,16 +210,20 @@ TEST(AnnotateCli, BadRunFilesAreNamedAndNothingIsWritten) {
     const QString broken = dir.filePath(QStringLiteral("broken"));
     QDir().mkpath(broken);
     for (const char* name : {"rig.yaml", "trajectory.txt", "images.txt"})
-        QFile::copy(run + QLatin1Char('/') + QLatin1String(name), broken + QLatin1Char('/') + QLatin1String(name));
-    test::writeFile(broken + QStringLiteral("/camera.yaml"), "camera_matrix: {rows: 3, cols: 3, data: [525, 0, 319.5]}\n");
-    Outcome r = runWaymark({QStringLiteral("annotate"), project, QStringLiteral("--map"), QStringLiteral("icu"),
-                     QStringLiteral("--run"), broken, QStringLiteral("--save")});
+        QFile::copy(run + QLatin1Char('/') + QLatin1String(name),
+                    broken + QLatin1Char('/') + QLatin1String(name));
+    test::writeFile(broken + QStringLiteral("/camera.yaml"),
+                    "camera_matrix: {rows: 3, cols: 3, data: [525, 0, 319.5]}\n");
+    Outcome r =
+        runWaymark({QStringLiteral("annotate"), project, QStringLiteral("--map"), QStringLiteral("icu"),
+                    QStringLiteral("--run"), broken, QStringLiteral("--save")});
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_TRUE(r.err.contains(QLatin1String("camera.yaml: field 'camera_matrix' (line 1)"))) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(QLatin1String("camera.yaml: field 'camera_matrix' (line 1)")))
+        << r.err.toStdString();
     EXPECT_EQ(test::readFile(project), before);
 
     r = runWaymark({QStringLiteral("annotate"), project, QStringLiteral("--map"), QStringLiteral("nowhere"),
-                 QStringLiteral("--run"), run});
+                    QStringLiteral("--run"), run});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.err.contains(QString::fromUtf8("no map “nowhere”")));
     r = runWaymark({QStringLiteral("annotate"), project, QStringLiteral("--map"), QStringLiteral("icu")});
@@ -219,10 +235,11 @@ TEST(DecodeCli, ReadsPhotographsAtLeastAsOftenAsZxingReader) {
     QTemporaryDir dir;
     const QString photos = dir.filePath(QStringLiteral("photos"));
     const Outcome sim = runProgram(QStringLiteral(WAYMARK_EXPLORE_SIM),
-                               {QStringLiteral("--photos"), photos, QStringLiteral("--count"), QStringLiteral("24"),
-                                QStringLiteral("--seed"), QStringLiteral("3")});
+                                   {QStringLiteral("--photos"), photos, QStringLiteral("--count"),
+                                    QStringLiteral("24"), QStringLiteral("--seed"), QStringLiteral("3")});
     ASSERT_EQ(sim.exitCode, 0) << sim.err.toStdString();
-    const QJsonObject truth = parse(QString::fromUtf8(test::readFile(photos + QStringLiteral("/truth.json"))));
+    const QJsonObject truth =
+        parse(QString::fromUtf8(test::readFile(photos + QStringLiteral("/truth.json"))));
     const QJsonArray images = truth[QStringLiteral("photos")].toArray();
     ASSERT_GE(images.size(), 24);
     int ours = 0, theirs = 0;
@@ -236,7 +253,8 @@ TEST(DecodeCli, ReadsPhotographsAtLeastAsOftenAsZxingReader) {
                     ++ours;
                     break;
                 }
-        const Outcome reference = runProgram(QStringLiteral("ZXingReader"), {QStringLiteral("-format"), QStringLiteral("DataMatrix"), file});
+        const Outcome reference = runProgram(QStringLiteral("ZXingReader"),
+                                             {QStringLiteral("-format"), QStringLiteral("DataMatrix"), file});
         if (reference.exitCode == 0 && !reference.out.contains(QLatin1String("No barcode found")))
             ++theirs;
     }

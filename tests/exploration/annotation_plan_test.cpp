@@ -86,10 +86,10 @@ TEST(AnnotationPlan, MovesKnownPoisCreatesUnknownOnesAndPlacesMarkers) {
     const std::vector<CodeFinding> findings{
         plateAt(9.89, 2.0, QStringLiteral("poi-1"), QStringLiteral("Pharmacy")),      // known by id
         plateAt(9.89, 4.0, QStringLiteral("poi-9"), QStringLiteral("Sterile Store")), // unknown: keeps its id
-        plateAt(9.89, 3.0, QString(), QStringLiteral("Lab")),                       // a name used on another map
-        plateAt(9.89, 5.0, QStringLiteral("poi-2"), QStringLiteral("Lab")),         // its POI is on another map
-        markerAt(3, 4, 0.5, 4),                                                     // node sn-1, new on this map
-        markerAt(6, 4, -1.0, 12),                                                   // no node has tag 12
+        plateAt(9.89, 3.0, QString(), QStringLiteral("Lab")),               // a name used on another map
+        plateAt(9.89, 5.0, QStringLiteral("poi-2"), QStringLiteral("Lab")), // its POI is on another map
+        markerAt(3, 4, 0.5, 4),                                             // node sn-1, new on this map
+        markerAt(6, 4, -1.0, 12),                                           // no node has tag 12
     };
     const auto plans = planAnnotation(project, QStringLiteral("room"), findings);
     ASSERT_EQ(plans.size(), findings.size());
@@ -122,8 +122,9 @@ TEST(AnnotationPlan, MovesKnownPoisCreatesUnknownOnesAndPlacesMarkers) {
 TEST(AnnotationPlan, PutsThePoiOnFreeSpaceInFrontOfItsPlate) {
     const Project project = roomProject();
     // In front of the plate at y = 6 stands the cupboard (x 9.0 to 9.5): the POI goes further out.
-    const auto plans = planAnnotation(project, QStringLiteral("room"),
-                                      {plateAt(9.89, 6.2, QStringLiteral("poi-1"), QStringLiteral("Pharmacy"))});
+    const auto plans =
+        planAnnotation(project, QStringLiteral("room"),
+                       {plateAt(9.89, 6.2, QStringLiteral("poi-1"), QStringLiteral("Pharmacy"))});
     ASSERT_EQ(plans.size(), 1u);
     EXPECT_LT(plans[0].pose.x, 9.0 - 0.2 + 1e-9); // clear of the cupboard by the clearance
     EXPECT_GT(plans[0].pose.x, 8.5);
@@ -135,7 +136,8 @@ TEST(AnnotationPlan, UnchangedWhenThePoiIsAlreadyThere) {
     Project project = roomProject();
     project.pois[0].pose = Pose2D{9.29, 2.0, 0.0};
     const auto plans =
-        planAnnotation(project, QStringLiteral("room"), {plateAt(9.894, 2.003, QStringLiteral("poi-1"), QStringLiteral("Pharmacy"))});
+        planAnnotation(project, QStringLiteral("room"),
+                       {plateAt(9.894, 2.003, QStringLiteral("poi-1"), QStringLiteral("Pharmacy"))});
     EXPECT_EQ(plans[0].action, AnnotationAction::Unchanged);
 }
 
@@ -155,7 +157,8 @@ TEST(AnnotationPlan, AppliesEverythingAsOneUndoStep) {
     ASSERT_TRUE(after.find<Poi>(QStringLiteral("poi-1"))->plate);
     EXPECT_EQ(after.find<Poi>(QStringLiteral("poi-1"))->plate->z, 1.45);
     EXPECT_FALSE(after.find<Poi>(QStringLiteral("poi-9")));
-    EXPECT_EQ(after.find<SwitchingNode>(QStringLiteral("sn-1"))->placements.value(QStringLiteral("room")), (Pose2D{3, 4, 0.5}));
+    EXPECT_EQ(after.find<SwitchingNode>(QStringLiteral("sn-1"))->placements.value(QStringLiteral("room")),
+              (Pose2D{3, 4, 0.5}));
     ASSERT_TRUE(after.find<SwitchingNode>(QStringLiteral("sn-2")));
     EXPECT_EQ(after.find<SwitchingNode>(QStringLiteral("sn-2"))->tagId, 12);
 
@@ -167,16 +170,18 @@ TEST(AnnotationPlan, AppliesEverythingAsOneUndoStep) {
 }
 
 TEST(DoorplateIdentity, ReadsWaymarkPlatesAndForeignVCards) {
-    const auto waymark = doorplateIdentity("BEGIN:VCARD\r\nVERSION:3.0\r\nFN:Pharmacy\r\nORG:Hospital;Pharmacy Dept\r\n"
-                                           "ADR;TYPE=WORK:;60.0.3;;;;;\r\nX-WAYMARK-POI:poi-4\r\nX-WAYMARK-MAP:icu\r\n"
-                                           "X-WAYMARK-WIDTH-MM:37.5\r\nEND:VCARD\r\n");
+    const auto waymark =
+        doorplateIdentity("BEGIN:VCARD\r\nVERSION:3.0\r\nFN:Pharmacy\r\nORG:Hospital;Pharmacy Dept\r\n"
+                          "ADR;TYPE=WORK:;60.0.3;;;;;\r\nX-WAYMARK-POI:poi-4\r\nX-WAYMARK-MAP:icu\r\n"
+                          "X-WAYMARK-WIDTH-MM:37.5\r\nEND:VCARD\r\n");
     ASSERT_TRUE(waymark);
     EXPECT_EQ(waymark->poiId, QStringLiteral("poi-4"));
     EXPECT_EQ(waymark->department, QStringLiteral("Pharmacy Dept"));
     EXPECT_EQ(waymark->room, QStringLiteral("60.0.3"));
     EXPECT_EQ(waymark->widthMm, 37.5);
     // Someone else's contact card: a name, no Waymark fields, no width.
-    const auto foreign = doorplateIdentity("BEGIN:VCARD\nVERSION:3.0\nFN:Dr. Jensen\nTEL:+45 1234\nEND:VCARD\n");
+    const auto foreign =
+        doorplateIdentity("BEGIN:VCARD\nVERSION:3.0\nFN:Dr. Jensen\nTEL:+45 1234\nEND:VCARD\n");
     ASSERT_TRUE(foreign);
     EXPECT_EQ(foreign->name, QStringLiteral("Dr. Jensen"));
     EXPECT_TRUE(foreign->poiId.isEmpty());

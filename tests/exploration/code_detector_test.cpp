@@ -37,13 +37,13 @@ cv::Mat symbolImage(const SymbolMatrix& symbol, int quiet, int m) {
 }
 
 /// Renders the symbol so that its outer corners land on `corners` (image pixels, centres at integers).
-Rendered render(const SymbolMatrix& symbol, const CodeCorners& corners, cv::Size size, double blur, double noise,
-                std::mt19937& rng, int background = 150) {
+Rendered render(const SymbolMatrix& symbol, const CodeCorners& corners, cv::Size size, double blur,
+                double noise, std::mt19937& rng, int background = 150) {
     const int quiet = 4, m = 16;
     const cv::Mat source = symbolImage(symbol, quiet, m);
     // Module coordinates (0..cols, 0..rows across the symbol) to the low-resolution image.
-    const std::vector<cv::Point2f> modulePts{{0, 0}, {float(symbol.cols), 0}, {float(symbol.cols), float(symbol.rows)},
-                                             {0, float(symbol.rows)}};
+    const std::vector<cv::Point2f> modulePts{
+        {0, 0}, {float(symbol.cols), 0}, {float(symbol.cols), float(symbol.rows)}, {0, float(symbol.rows)}};
     std::vector<cv::Point2f> imagePts;
     for (const auto& c : corners)
         imagePts.emplace_back(float(c.x()), float(c.y()));
@@ -53,8 +53,9 @@ Rendered render(const SymbolMatrix& symbol, const CodeCorners& corners, cv::Size
     // Low-resolution pixel -> high-resolution pixel: X = 8 (x + 0.5) - 0.5.
     const cv::Matx33d lowToHigh(kSuper, 0, 0.5 * kSuper - 0.5, 0, kSuper, 0.5 * kSuper - 0.5, 0, 0, 1);
     cv::Mat high;
-    cv::warpPerspective(source, high, lowToHigh * h * sourceToModule, cv::Size(size.width * kSuper, size.height * kSuper),
-                        cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(background));
+    cv::warpPerspective(source, high, lowToHigh * h * sourceToModule,
+                        cv::Size(size.width * kSuper, size.height * kSuper), cv::INTER_LINEAR,
+                        cv::BORDER_CONSTANT, cv::Scalar(background));
     Rendered out;
     cv::resize(high, out.image, size, 0, 0, cv::INTER_AREA);
     if (blur > 0)
@@ -86,20 +87,23 @@ CodeCorners randomQuad(std::mt19937& rng, cv::Size size, double sidePx) {
         Eigen::Vector2d p = local[i];
         p.x() *= sq;
         p.y() *= 1.0 + k * p.x() / h;
-        const Eigen::Vector2d r(std::cos(a) * p.x() - std::sin(a) * p.y(), std::sin(a) * p.x() + std::cos(a) * p.y());
+        const Eigen::Vector2d r(std::cos(a) * p.x() - std::sin(a) * p.y(),
+                                std::sin(a) * p.x() + std::cos(a) * p.y());
         quad[std::size_t(i)] = centre + r;
     }
     return quad;
 }
 
-const char* kPayload = "BEGIN:VCARD\r\nVERSION:3.0\r\nFN:Intensive Care Station\r\nN:Intensive Care Station;;;;\r\n"
-                       "ORG:Bispebjerg Hospital;Intensive Care Unit\r\nADR;TYPE=WORK:;60.1.14;;;;;\r\n"
-                       "X-WAYMARK-POI:poi-1\r\nX-WAYMARK-MAP:icu\r\nX-WAYMARK-WIDTH-MM:150\r\nEND:VCARD\r\n";
+const char* kPayload =
+    "BEGIN:VCARD\r\nVERSION:3.0\r\nFN:Intensive Care Station\r\nN:Intensive Care Station;;;;\r\n"
+    "ORG:Bispebjerg Hospital;Intensive Care Unit\r\nADR;TYPE=WORK:;60.1.14;;;;;\r\n"
+    "X-WAYMARK-POI:poi-1\r\nX-WAYMARK-MAP:icu\r\nX-WAYMARK-WIDTH-MM:150\r\nEND:VCARD\r\n";
 
 std::vector<double> cornerErrors(const DetectedCode& code, const CodeCorners& truth, bool decoder = false) {
     std::vector<double> e;
     for (int i = 0; i < 4; ++i)
-        e.push_back(((decoder ? code.decoderCorners : code.corners)[std::size_t(i)] - truth[std::size_t(i)]).norm());
+        e.push_back(
+            ((decoder ? code.decoderCorners : code.corners)[std::size_t(i)] - truth[std::size_t(i)]).norm());
     return e;
 }
 
@@ -120,8 +124,8 @@ TEST(CodeDetector, RefinesDataMatrixCornersToATenthOfAPixel) {
     const int views = 24;
     for (int v = 0; v < views; ++v) {
         const double modulePx = 3.4 + 0.15 * (v % 8);
-        const Rendered r = render(symbol.value(), randomQuad(rng, {640, 480}, modulePx * symbol.value().cols), {640, 480},
-                                  0.7, 2.0, rng);
+        const Rendered r = render(symbol.value(), randomQuad(rng, {640, 480}, modulePx * symbol.value().cols),
+                                  {640, 480}, 0.7, 2.0, rng);
         const auto codes = detector.detect(r.image);
         if (codes.size() != 1)
             continue;
@@ -156,8 +160,10 @@ TEST(CodeDetector, NamesTheCornersAsPrintedWhateverTheViewsRotation) {
         ASSERT_EQ(codes.size(), 1u) << quarter;
         for (int i = 0; i < 4; ++i) {
             // zxing-cpp's corners are whole pixels, up to about half a module off.
-            EXPECT_LT((codes[0].decoderCorners[std::size_t(i)] - r.truth[std::size_t(i)]).norm(), 8.0) << quarter << i;
-            EXPECT_LT((codes[0].corners[std::size_t(i)] - r.truth[std::size_t(i)]).norm(), 0.25) << quarter << i;
+            EXPECT_LT((codes[0].decoderCorners[std::size_t(i)] - r.truth[std::size_t(i)]).norm(), 8.0)
+                << quarter << i;
+            EXPECT_LT((codes[0].corners[std::size_t(i)] - r.truth[std::size_t(i)]).norm(), 0.25)
+                << quarter << i;
         }
     }
 }
@@ -178,7 +184,8 @@ TEST(CodeDetector, FindsArucoMarkersAndQrCodesWithRefinedCorners) {
         EXPECT_EQ(codes[0].markerId, 17);
         for (double e : cornerErrors(codes[0], m.truth))
             markerErrors.push_back(e);
-        const Rendered q = render(qr.value(), randomQuad(rng, {640, 480}, 3.5 * qr.value().cols), {640, 480}, 0.7, 2.0, rng);
+        const Rendered q =
+            render(qr.value(), randomQuad(rng, {640, 480}, 3.5 * qr.value().cols), {640, 480}, 0.7, 2.0, rng);
         const auto qrCodes = detector.detect(q.image);
         ASSERT_EQ(qrCodes.size(), 1u);
         EXPECT_EQ(qrCodes[0].symbology, CodeSymbology::Qr);
@@ -231,7 +238,8 @@ TEST(CodeDetector, UndistortsTheEdgesBeforeFittingTheCorners) {
     ASSERT_TRUE(symbol);
     std::mt19937 rng(21);
     CameraModel camera;
-    camera.width = 640, camera.height = 480, camera.fx = 525, camera.fy = 525, camera.cx = 319.5, camera.cy = 239.5;
+    camera.width = 640, camera.height = 480, camera.fx = 525, camera.fy = 525, camera.cx = 319.5,
+    camera.cy = 239.5;
     camera.distortion = {-0.12, 0.03, 0.001, -0.0015, 0.0};
     const CodeCorners ideal{Eigen::Vector2d(330, 190), Eigen::Vector2d(600, 200), Eigen::Vector2d(590, 465),
                             Eigen::Vector2d(320, 455)};

@@ -50,8 +50,9 @@ Eigen::Isometry3d codePose(CodeMounting mounting, const Eigen::Vector3d& positio
 }
 
 /// Pinhole projection of the code's corners seen from mapFromCamera, with Gaussian pixel noise.
-std::optional<CornerQuad> project(const Eigen::Isometry3d& codeInMap, double width, const Eigen::Isometry3d& mapFromCamera,
-                                  const CameraModel& c, double noisePx, std::mt19937& rng) {
+std::optional<CornerQuad> project(const Eigen::Isometry3d& codeInMap, double width,
+                                  const Eigen::Isometry3d& mapFromCamera, const CameraModel& c,
+                                  double noisePx, std::mt19937& rng) {
     std::normal_distribution<double> noise(0.0, noisePx);
     CornerQuad quad;
     const auto corners = codeCornerPoints(width);
@@ -82,8 +83,8 @@ struct Scenario {
 /// A robot driving an arc in front of a wall code, facing it, at 0.5 m/s, frames at 10 Hz; each frame's
 /// robot pose is looked up at a time jittered by up to ±jitter (the camera's clock), its corners carry
 /// noisePx of noise.
-Scenario wallArc(const Eigen::Vector3d& position, double yaw, double radius, double fromDeg, double toDeg, double width,
-                 double noisePx, double jitter, std::mt19937& rng) {
+Scenario wallArc(const Eigen::Vector3d& position, double yaw, double radius, double fromDeg, double toDeg,
+                 double width, double noisePx, double jitter, std::mt19937& rng) {
     Scenario s;
     s.code = codePose(CodeMounting::Wall, position, yaw);
     const CameraModel cam = camera1280();
@@ -93,7 +94,8 @@ Scenario wallArc(const Eigen::Vector3d& position, double yaw, double radius, dou
     const int frames = int(arc / speed * fps);
     std::uniform_real_distribution<double> jitterOf(-jitter, jitter);
     auto robotAt = [&](double t) {
-        const double a = (fromDeg + (toDeg - fromDeg) * std::clamp(t * speed / arc, 0.0, 1.0)) * kPi / 180 + yaw;
+        const double a =
+            (fromDeg + (toDeg - fromDeg) * std::clamp(t * speed / arc, 0.0, 1.0)) * kPi / 180 + yaw;
         const double x = position.x() + radius * std::cos(a), y = position.y() + radius * std::sin(a);
         return basePose(x, y, a + kPi); // facing the code
     };
@@ -129,9 +131,11 @@ TEST(SquarePose, BothIppeSolutionsWithTheTrueOneAmongThem) {
     const Eigen::Isometry3d truth = camera.inverse() * code;
     EXPECT_LT(candidates[0].reprojectionPx, 1e-6);
     EXPECT_LT((candidates[0].cameraFromCode.translation() - truth.translation()).norm(), 1e-6);
-    EXPECT_LT(Eigen::AngleAxisd(candidates[0].cameraFromCode.linear().transpose() * truth.linear()).angle(), 1e-6);
+    EXPECT_LT(Eigen::AngleAxisd(candidates[0].cameraFromCode.linear().transpose() * truth.linear()).angle(),
+              1e-6);
     // The other solution is a genuinely different orientation.
-    EXPECT_GT(Eigen::AngleAxisd(candidates[1].cameraFromCode.linear().transpose() * truth.linear()).angle(), 0.05);
+    EXPECT_GT(Eigen::AngleAxisd(candidates[1].cameraFromCode.linear().transpose() * truth.linear()).angle(),
+              0.05);
 }
 
 TEST(CodeMountingGeometry, WallAndCeilingFramesAreRightHandedAndLookTheWayTheirYawSays) {
@@ -155,7 +159,8 @@ TEST(CodeMountingGeometry, WallAndCeilingFramesAreRightHandedAndLookTheWayTheirY
 TEST(CodeFusion, MeetsTheAccuracyTargetsWithNoisyCornersAndJitteredTimes) {
     // 30 doorplates, each passed on an arc of 80° at 1.0 to 1.8 m; 1 px corner noise, ±0.1 s jitter.
     std::mt19937 rng(42);
-    std::uniform_real_distribution<double> coord(-20, 20), yawOf(-kPi, kPi), radius(1.0, 1.8), start(-60, -20);
+    std::uniform_real_distribution<double> coord(-20, 20), yawOf(-kPi, kPi), radius(1.0, 1.8),
+        start(-60, -20);
     std::vector<double> positionErrors, yawErrors;
     for (int k = 0; k < 30; ++k) {
         const Eigen::Vector3d position(coord(rng), coord(rng), 1.45);
@@ -193,7 +198,8 @@ TEST(CodeFusion, SettlesTheMirrorSolutionOfLevelSideViewsByConsensus) {
     int ambiguous = 0;
     for (double deg = -45; deg <= 45; deg += 7.5) {
         const double a = yaw + deg * kPi / 180;
-        const Eigen::Isometry3d camera = basePose(1 + 1.5 * std::cos(a), 2 + 1.5 * std::sin(a), a + kPi) * rig;
+        const Eigen::Isometry3d camera =
+            basePose(1 + 1.5 * std::cos(a), 2 + 1.5 * std::sin(a), a + kPi) * rig;
         const auto quad = project(code, 0.15, camera, cam, 0.3, rng);
         ASSERT_TRUE(quad);
         CodeSighting s;
@@ -251,7 +257,8 @@ TEST(CodeLocalization, GivesBackTheRobotPoseTheCornersWereSeenFrom) {
         const Eigen::Vector3d target = code.translation();
         const double heading = heightKnown ? 2.0 + kPi + 0.3 : 0.8;
         const double back = heightKnown ? 1.2 : 3.0;
-        const Eigen::Isometry3d robot = basePose(target.x() - back * std::cos(heading), target.y() - back * std::sin(heading), heading);
+        const Eigen::Isometry3d robot =
+            basePose(target.x() - back * std::cos(heading), target.y() - back * std::sin(heading), heading);
         const auto quad = project(code, width, robot * rig, cam, 0.0, rng);
         ASSERT_TRUE(quad);
         const auto fix = localizeFromCode(solveSquarePose(*quad, cam, width), code, rig, heightKnown);

@@ -33,7 +33,8 @@ QString errorOf(const Error& e) {
 TEST(Trajectory, InterpolatesPositionLinearlyAndOrientationAlongTheShortestArc) {
     // From yaw 170° to yaw -170° the shortest way is through 180°, not back through 0°.
     const double a = 170 * std::numbers::pi / 180, b = -170 * std::numbers::pi / 180;
-    Trajectory path({StampedPose{10.0, {0, 0, 0}, yawQuaternion(a)}, StampedPose{10.1, {1, 2, 0}, yawQuaternion(b)}});
+    Trajectory path(
+        {StampedPose{10.0, {0, 0, 0}, yawQuaternion(a)}, StampedPose{10.1, {1, 2, 0}, yawQuaternion(b)}});
     const auto mid = path.poseAt(10.05);
     ASSERT_TRUE(mid);
     EXPECT_NEAR(mid->translation().x(), 0.5, 1e-9);
@@ -50,8 +51,8 @@ TEST(Trajectory, RefusesTimesOutsideThePathOrFarFromAnySample) {
     EXPECT_FALSE(path.poseAt(-0.01));
     EXPECT_FALSE(path.poseAt(1.01));
     EXPECT_TRUE(path.poseAt(0.05));
-    EXPECT_TRUE(path.poseAt(0.29));  // 0.19 s from the sample at 0.1
-    EXPECT_FALSE(path.poseAt(0.5));  // 0.4 s from both samples around it
+    EXPECT_TRUE(path.poseAt(0.29)); // 0.19 s from the sample at 0.1
+    EXPECT_FALSE(path.poseAt(0.5)); // 0.4 s from both samples around it
     EXPECT_TRUE(path.poseAt(0.81));
     EXPECT_TRUE(path.poseAt(0.5, 0.5));
 }
@@ -66,8 +67,8 @@ TEST(TumTrajectory, ReadsCommentsBlankLinesAndCrlf) {
     EXPECT_DOUBLE_EQ(path.value().samples()[0].t, 1305031102.175304);
     EXPECT_DOUBLE_EQ(path.value().samples()[1].position.z(), 1.6464);
     EXPECT_NEAR(path.value().samples()[0].orientation.norm(), 1.0, 1e-12);
-    EXPECT_NEAR(path.value().samples()[0].orientation.w(), -0.3248 / Eigen::Vector4d(0.6574, 0.6126, -0.2949, -0.3248).norm(),
-                1e-12);
+    EXPECT_NEAR(path.value().samples()[0].orientation.w(),
+                -0.3248 / Eigen::Vector4d(0.6574, 0.6126, -0.2949, -0.3248).norm(), 1e-12);
 }
 
 TEST(TumTrajectory, NamesTheLineOfEachProblem) {
@@ -77,7 +78,8 @@ TEST(TumTrajectory, NamesTheLineOfEachProblem) {
     } cases[] = {
         {"0 0 0 0 0 0 0 1\n1 0 0 0 0 0 1\n", "line 2: expected 8 numbers"},
         {"0 0 0 0 0 0 0 1\n# c\n1 0 0 x 0 0 0 1\n", "line 3: not a number"},
-        {"0 0 0 0 0 0 0 1\n0 1 0 0 0 0 0 1\n", "line 2: time 0.000000 s does not come after 0.000000 s (line 1)"},
+        {"0 0 0 0 0 0 0 1\n0 1 0 0 0 0 0 1\n",
+         "line 2: time 0.000000 s does not come after 0.000000 s (line 1)"},
         {"0 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 2\n", "line 2: the quaternion (qx qy qz qw) has length 2"},
         {"0 0 0 0 0 0 0 1\n", "has 1 pose sample(s)"},
         {"0 0 0 0 0 0 0 1\n1 nan 0 0 0 0 0 1\n", "line 2: a value is not finite"},
@@ -85,7 +87,8 @@ TEST(TumTrajectory, NamesTheLineOfEachProblem) {
     for (const Case& c : cases) {
         auto path = parseTumTrajectory(c.text, QStringLiteral("trajectory.txt"));
         ASSERT_FALSE(path) << c.text;
-        EXPECT_TRUE(errorOf(path.error()).contains(QLatin1String(c.expected))) << errorOf(path.error()).toStdString();
+        EXPECT_TRUE(errorOf(path.error()).contains(QLatin1String(c.expected)))
+            << errorOf(path.error()).toStdString();
         EXPECT_TRUE(errorOf(path.error()).startsWith(QLatin1String("trajectory.txt")));
     }
 }
@@ -157,7 +160,8 @@ TEST(CameraCalibration, ReadsWhatOpenCvsFileStorageWrites) {
         cv::FileStorage fs(file.toStdString(), cv::FileStorage::WRITE);
         fs << "image_width" << 1280 << "image_height" << 800;
         fs << "camera_matrix" << cv::Mat(cv::Matx33d(901.5, 0, 640.2, 0, 899.8, 401.1, 0, 0, 1));
-        fs << "distortion_coefficients" << cv::Mat(cv::Matx<double, 1, 8>(-0.1, 0.02, 0.001, 0.002, 0.0, 0.01, 0.003, 0.0005));
+        fs << "distortion_coefficients"
+           << cv::Mat(cv::Matx<double, 1, 8>(-0.1, 0.02, 0.001, 0.002, 0.0, 0.01, 0.003, 0.0005));
     }
     ASSERT_TRUE(test::readFile(file).startsWith("%YAML:1.0"));
     auto camera = readCameraCalibration(file);
@@ -181,7 +185,8 @@ TEST(CameraCalibration, NamesFieldAndLineOfEachProblem) {
         {"camera_matrix:\n  rows: 3\n  cols: 3\n  data: [1, 0, 0, 0, 1, 0, 0, 0]\n",
          "field 'camera_matrix' (line 4): 'data' has 8 numbers; rows × cols is 9"},
         {"camera_matrix: {rows: 3, cols: 3, data: [-5, 0, 1, 0, 5, 1, 0, 0, 1]}\n", "must be positive"},
-        {"camera_matrix: {rows: 3, cols: 3, data: [5, 0, 1, 0, 5, 1, 0, 0, 1]}\ndistortion_model: equidistant\n",
+        {"camera_matrix: {rows: 3, cols: 3, data: [5, 0, 1, 0, 5, 1, 0, 0, 1]}\ndistortion_model: "
+         "equidistant\n",
          "field 'distortion_model' (line 2): “equidistant” is not supported"},
         {"camera_matrix: {rows: 3, cols: 3, data: [5, 0, 1, 0, 5, 1, 0, 0, 1]}\ndistortion_model: plumb_bob\n"
          "distortion_coefficients: {rows: 1, cols: 3, data: [0, 0, 0]}\n",
@@ -189,13 +194,15 @@ TEST(CameraCalibration, NamesFieldAndLineOfEachProblem) {
         {"camera_matrix: {rows: 3, cols: 3, data: [5, 0, 1, 0, 5, 1, 0, 0, 1]}\nimage_width: wide\n",
          "field 'image_width' (line 2): expected a positive whole number"},
         {"camera_matrix: [\n", "not valid YAML"},
-        {"camera_matrix: {rows: 3, cols: 3, data: [5, 0, 1, 0, 5, x, 0, 0, 1]}\n", "element 6 is not a finite number"},
+        {"camera_matrix: {rows: 3, cols: 3, data: [5, 0, 1, 0, 5, x, 0, 0, 1]}\n",
+         "element 6 is not a finite number"},
     };
     for (const Case& c : cases) {
         writeFile(file, c.text);
         auto camera = readCameraCalibration(file);
         ASSERT_FALSE(camera) << c.text;
-        EXPECT_TRUE(errorOf(camera.error()).contains(QString::fromUtf8(c.expected))) << errorOf(camera.error()).toStdString();
+        EXPECT_TRUE(errorOf(camera.error()).contains(QString::fromUtf8(c.expected)))
+            << errorOf(camera.error()).toStdString();
         EXPECT_TRUE(errorOf(camera.error()).startsWith(file));
     }
 }
@@ -219,7 +226,8 @@ TEST(CameraRig, ReadsTheMountingAndTheTimeOffset) {
     writeFile(file, "camera_in_base:\n  translation: [0.2, 0.0]\n  quaternion: [0, 0, 0, 1]\n");
     auto bad = readCameraRig(file);
     ASSERT_FALSE(bad);
-    EXPECT_TRUE(errorOf(bad.error()).contains(QLatin1String("field 'translation' (line 2): expected a list of 3 numbers")))
+    EXPECT_TRUE(errorOf(bad.error())
+                    .contains(QLatin1String("field 'translation' (line 2): expected a list of 3 numbers")))
         << errorOf(bad.error()).toStdString();
     writeFile(file, "camera:\n  translation: [0, 0, 0]\n");
     EXPECT_TRUE(errorOf(readCameraRig(file).error()).contains(QLatin1String("'camera_in_base'")));
@@ -242,7 +250,8 @@ QString writeRun(const QTemporaryDir& dir) {
     writeFile(root + QStringLiteral("/trajectory.txt"), path);
     for (const char* name : {"images/a.png", "images/b.png", "images/c.png"})
         writeFile(root + QLatin1Char('/') + QLatin1String(name), "not decoded here");
-    writeFile(root + QStringLiteral("/images.txt"), "# timestamp filename\n0.0 images/a.png\n0.5 images/b.png\n5.0 images/c.png\n");
+    writeFile(root + QStringLiteral("/images.txt"),
+              "# timestamp filename\n0.0 images/a.png\n0.5 images/b.png\n5.0 images/c.png\n");
     return root;
 }
 
@@ -274,7 +283,9 @@ TEST(ExplorationRun, NamesWhatIsMissingOrWrong) {
         writeFile(root + QStringLiteral("/images.txt"), "0.0 images/a.png\n0.1 images/nope.png\n");
         auto run = readExplorationRun(root);
         ASSERT_FALSE(run);
-        EXPECT_TRUE(errorOf(run.error()).contains(QLatin1String("images.txt: line 2: the image images/nope.png does not exist")))
+        EXPECT_TRUE(
+            errorOf(run.error())
+                .contains(QLatin1String("images.txt: line 2: the image images/nope.png does not exist")))
             << errorOf(run.error()).toStdString();
     }
     {
@@ -290,8 +301,9 @@ TEST(ExplorationRun, NamesWhatIsMissingOrWrong) {
         const QString root = writeRun(dir);
         // The rig's time offset brings the images onto the path's clock.
         writeFile(root + QStringLiteral("/images.txt"), "100.0 images/a.png\n");
-        writeFile(root + QStringLiteral("/rig.yaml"),
-                  "camera_in_base: {translation: [0, 0, 1], quaternion: [0, 0, 0, 1]}\ntime_offset_s: -99.5\n");
+        writeFile(
+            root + QStringLiteral("/rig.yaml"),
+            "camera_in_base: {translation: [0, 0, 1], quaternion: [0, 0, 0, 1]}\ntime_offset_s: -99.5\n");
         auto run = readExplorationRun(root);
         ASSERT_TRUE(run) << errorOf(run.error()).toStdString();
         EXPECT_TRUE(run.value().warnings.isEmpty());

@@ -27,10 +27,12 @@ QString simulateIcuRun(const QTemporaryDir& dir) {
     const QString out = dir.filePath(QStringLiteral("run"));
     QProcess sim;
     sim.start(QStringLiteral(WAYMARK_EXPLORE_SIM),
-              {QStringLiteral("--project"), test::sourcePath(QStringLiteral("resources/demo/bispebjerg.waymark")),
-               QStringLiteral("--map"), QStringLiteral("icu"), QStringLiteral("--out"), out, QStringLiteral("--seed"),
-               QStringLiteral("5"), QStringLiteral("--resolution"), QStringLiteral("1280x800"), QStringLiteral("--payload"),
-               QStringLiteral("compact"), QStringLiteral("--fps"), QStringLiteral("4")});
+              {QStringLiteral("--project"),
+               test::sourcePath(QStringLiteral("resources/demo/bispebjerg.waymark")), QStringLiteral("--map"),
+               QStringLiteral("icu"), QStringLiteral("--out"), out, QStringLiteral("--seed"),
+               QStringLiteral("5"), QStringLiteral("--resolution"), QStringLiteral("1280x800"),
+               QStringLiteral("--payload"), QStringLiteral("compact"), QStringLiteral("--fps"),
+               QStringLiteral("4")});
     EXPECT_TRUE(sim.waitForFinished(240000));
     EXPECT_EQ(sim.exitCode(), 0) << sim.readAllStandardError().toStdString();
     return out;
@@ -90,7 +92,8 @@ TEST(AnnotateRunDialog, ScansShowsTheFindingsAndAppliesTheAcceptedOnesAsOneStep)
     // The first created POI is left out.
     int leftOut = -1;
     for (int row = 0; row < int(plans.size()) && leftOut < 0; ++row)
-        if (plans[std::size_t(row)].action == AnnotationAction::Created && plans[std::size_t(row)].objectKind == ObjectKind::Poi)
+        if (plans[std::size_t(row)].action == AnnotationAction::Created &&
+            plans[std::size_t(row)].objectKind == ObjectKind::Poi)
             leftOut = row;
     dialog->setAccepted(leftOut, false);
     EXPECT_FALSE(dialog->plans()[std::size_t(leftOut)].accepted);

@@ -19,7 +19,8 @@ void ExplorationOverlayItem::setOverlay(ExplorationOverlay overlay) {
     for (const QLineF& ray : m_overlay.rays)
         bounds = bounds.united(QRectF(ray.p1(), ray.p2()).normalized());
     for (const auto& c : m_overlay.codes)
-        bounds = bounds.united(QRectF(c.position, c.position).adjusted(-c.radius, -c.radius, c.radius, c.radius));
+        bounds =
+            bounds.united(QRectF(c.position, c.position).adjusted(-c.radius, -c.radius, c.radius, c.radius));
     // Labels and markers are drawn in screen pixels around their points: a generous margin.
     m_bounds = bounds.adjusted(-40, -40, 40, 40);
     update();
@@ -43,7 +44,9 @@ void ExplorationOverlayItem::paint(QPainter* painter, const QStyleOptionGraphics
     QFont font = painter->font();
     font.setPixelSize(12);
     for (const auto& c : m_overlay.codes) {
-        const QColor colour = !c.accepted ? QColor(130, 130, 130) : c.marker ? QColor(150, 60, 200) : QColor(220, 60, 30);
+        const QColor colour = !c.accepted ? QColor(130, 130, 130)
+                              : c.marker  ? QColor(150, 60, 200)
+                                          : QColor(220, 60, 30);
         QPen pen(colour, 2.0);
         pen.setCosmetic(true);
         painter->setPen(pen);
@@ -54,7 +57,8 @@ void ExplorationOverlayItem::paint(QPainter* painter, const QStyleOptionGraphics
         const double r = std::max(c.radius, 4 * pixel);
         painter->drawEllipse(c.position, r, r);
         painter->setBrush(Qt::NoBrush);
-        const QPointF tip = c.position + QPointF(std::cos(c.sceneHeading), -std::sin(c.sceneHeading)) * 14 * pixel;
+        const QPointF tip =
+            c.position + QPointF(std::cos(c.sceneHeading), -std::sin(c.sceneHeading)) * 14 * pixel;
         painter->drawLine(c.position, tip);
         if (c.hasPoi) {
             QPen link(colour, 1.0, Qt::DashLine);
