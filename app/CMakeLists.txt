@@ -23,7 +23,7 @@ add_library(waymark_cli STATIC
     cli/topology_options.cpp
 )
 target_link_libraries(waymark_cli PUBLIC waymark_floor_scene waymark_io waymark_model Qt6::Core Qt6::Gui
-                      PRIVATE opencv_core opencv_imgcodecs)
+                      PRIVATE opencv_core)
 waymark_defaults(waymark_cli)
 
 add_library(waymark_gui STATIC

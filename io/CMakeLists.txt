@@ -32,6 +32,7 @@ add_library(waymark_io STATIC
     square_pnp.cpp
     text_fields.cpp
     tum_trajectory.cpp
+    yaml_fields.cpp
     live/json_schema.cpp
     live/link_client.cpp
     live/link_server.cpp

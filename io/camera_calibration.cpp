@@ -1,6 +1,7 @@
 #include "camera_calibration.h"
 
 #include "bounded_file.h"
+#include "yaml_fields.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -12,31 +13,6 @@ namespace waymark {
 namespace {
 
 constexpr qint64 kMaxYamlBytes = qint64(1) << 20;
-
-QString lineOf(const YAML::Node& node) {
-    const YAML::Mark mark = node.Mark();
-    return mark.line >= 0 ? QStringLiteral("line %1").arg(mark.line + 1) : QString();
-}
-
-/// "field 'camera_matrix' (line 4)".
-QString fieldAt(const char* field, const YAML::Node& node) {
-    QString location = QStringLiteral("field '%1'").arg(QLatin1String(field));
-    const QString line = lineOf(node);
-    if (!line.isEmpty())
-        location += QStringLiteral(" (%1)").arg(line);
-    return location;
-}
-
-std::optional<double> number(const YAML::Node& node) {
-    if (!node || !node.IsScalar())
-        return std::nullopt;
-    try {
-        const double d = node.as<double>();
-        return std::isfinite(d) ? std::optional<double>(d) : std::nullopt;
-    } catch (const YAML::Exception&) {
-        return std::nullopt;
-    }
-}
 
 Result<YAML::Node> loadYaml(const QString& path, const QString& what) {
     auto text = readBoundedFile(path, kMaxYamlBytes, what);
@@ -72,39 +48,41 @@ Result<std::vector<double>> matrixField(const QString& path, const YAML::Node& d
     const YAML::Node data = node.IsMap() ? node["data"] : node;
     if (node.IsMap()) {
         if (!data)
-            return Error{path, fieldAt(field, node), QStringLiteral("has no 'data' list"), {}};
-        const auto r = number(node["rows"]);
-        const auto c = number(node["cols"]);
+            return Error{path, yamlFieldLocation(field, node), QStringLiteral("has no 'data' list"), {}};
+        const auto r = yamlNumber(node["rows"]);
+        const auto c = yamlNumber(node["cols"]);
         if (!r || !c)
-            return Error{
-                path, fieldAt(field, node), QStringLiteral("needs whole numbers 'rows' and 'cols'"), {}};
+            return Error{path,
+                         yamlFieldLocation(field, node),
+                         QStringLiteral("needs whole numbers 'rows' and 'cols'"),
+                         {}};
         if ((rows && int(*r) != rows) || (cols && int(*c) != cols))
             return Error{path,
-                         fieldAt(field, node),
+                         yamlFieldLocation(field, node),
                          QStringLiteral("is %1 × %2; expected %3 × %4").arg(*r).arg(*c).arg(rows).arg(cols),
                          {}};
         if (data.IsSequence() && int(data.size()) != int(*r) * int(*c))
             return Error{
                 path,
-                fieldAt(field, data),
+                yamlFieldLocation(field, data),
                 QStringLiteral("'data' has %1 numbers; rows × cols is %2").arg(data.size()).arg(*r * *c),
                 {}};
     }
     if (!data.IsSequence())
-        return Error{path, fieldAt(field, data), QStringLiteral("expected a list of numbers"), {}};
+        return Error{path, yamlFieldLocation(field, data), QStringLiteral("expected a list of numbers"), {}};
     std::vector<double> values;
     for (std::size_t i = 0; i < data.size(); ++i) {
-        const auto v = number(data[i]);
+        const auto v = yamlNumber(data[i]);
         if (!v)
             return Error{path,
-                         fieldAt(field, data[i]),
+                         yamlFieldLocation(field, data[i]),
                          QStringLiteral("element %1 is not a finite number").arg(i + 1),
                          {}};
         values.push_back(*v);
     }
     if (rows && cols && !node.IsMap() && int(values.size()) != rows * cols)
         return Error{path,
-                     fieldAt(field, data),
+                     yamlFieldLocation(field, data),
                      QStringLiteral("has %1 numbers; expected %2").arg(values.size()).arg(rows * cols),
                      {}};
     return values;
@@ -136,24 +114,27 @@ Result<CameraModel> readCameraCalibration(const QString& path) {
     if (!(camera.fx > 0.0) || !(camera.fy > 0.0))
         return Error{
             path,
-            fieldAt("camera_matrix", kNode),
+            yamlFieldLocation("camera_matrix", kNode),
             QStringLiteral("the focal lengths fx = %1, fy = %2 must be positive").arg(K[0]).arg(K[4]),
             {}};
     if (K[3] != 0.0 || K[6] != 0.0 || K[7] != 0.0 || K[8] != 1.0 || std::abs(K[1]) > 1e-6 * camera.fx)
         return Error{path,
-                     fieldAt("camera_matrix", kNode),
+                     yamlFieldLocation("camera_matrix", kNode),
                      QStringLiteral("expected [fx 0 cx; 0 fy cy; 0 0 1] (no skew)"),
                      {}};
 
-    for (const char* field : {"image_width", "image_height"}) {
+    for (auto [field, size] :
+         {std::pair{"image_width", &camera.width}, std::pair{"image_height", &camera.height}}) {
         const YAML::Node n = doc[field];
         if (!n)
             continue; // OpenCV calibrations often leave the size out
-        const auto v = number(n);
+        const auto v = yamlNumber(n);
         if (!v || *v < 1 || *v != std::floor(*v))
-            return Error{
-                path, fieldAt(field, n), QStringLiteral("expected a positive whole number of pixels"), {}};
-        (field[6] == 'w' ? camera.width : camera.height) = int(*v);
+            return Error{path,
+                         yamlFieldLocation(field, n),
+                         QStringLiteral("expected a positive whole number of pixels"),
+                         {}};
+        *size = int(*v);
     }
 
     camera.distortionModel = DistortionModel::PlumbBob;
@@ -163,7 +144,7 @@ Result<CameraModel> readCameraCalibration(const QString& path) {
             camera.distortionModel = DistortionModel::RationalPolynomial;
         else if (name != "plumb_bob")
             return Error{path,
-                         fieldAt("distortion_model", m),
+                         yamlFieldLocation("distortion_model", m),
                          QStringLiteral("“%1” is not supported; expected plumb_bob or rational_polynomial")
                              .arg(QString::fromStdString(name)),
                          {}};
@@ -181,7 +162,7 @@ Result<CameraModel> readCameraCalibration(const QString& path) {
         else if (!fits)
             return Error{
                 path,
-                fieldAt("distortion_coefficients", doc["distortion_coefficients"]),
+                yamlFieldLocation("distortion_coefficients", doc["distortion_coefficients"]),
                 QStringLiteral("has %1 coefficients; %2 takes %3")
                     .arg(n)
                     .arg(toString(camera.distortionModel), camera.distortionModel == DistortionModel::PlumbBob
@@ -214,15 +195,15 @@ Result<CameraRig> readCameraRig(const QString& path) {
         const YAML::Node n = mount[field];
         if (!n || !n.IsSequence() || n.size() != count)
             return Error{path,
-                         fieldAt(field, n ? n : mount),
+                         yamlFieldLocation(field, n ? n : mount),
                          QStringLiteral("expected a list of %1 numbers").arg(count),
                          {}};
         std::vector<double> v;
         for (std::size_t i = 0; i < count; ++i) {
-            const auto d = number(n[i]);
+            const auto d = yamlNumber(n[i]);
             if (!d)
                 return Error{path,
-                             fieldAt(field, n[i]),
+                             yamlFieldLocation(field, n[i]),
                              QStringLiteral("element %1 is not a finite number").arg(i + 1),
                              {}};
             v.push_back(*d);
@@ -239,17 +220,19 @@ Result<CameraRig> readCameraRig(const QString& path) {
     if (std::abs(rotation.norm() - 1.0) > 0.01)
         return Error{
             path,
-            fieldAt("quaternion", mount["quaternion"]),
+            yamlFieldLocation("quaternion", mount["quaternion"]),
             QStringLiteral("has length %1, not 1 (order qx, qy, qz, qw)").arg(rotation.norm(), 0, 'g', 4),
             {}};
     CameraRig rig;
     rig.cameraInBase.linear() = rotation.normalized().toRotationMatrix();
     rig.cameraInBase.translation() = Eigen::Vector3d(t.value()[0], t.value()[1], t.value()[2]);
     if (const YAML::Node offset = doc["time_offset_s"]) {
-        const auto d = number(offset);
+        const auto d = yamlNumber(offset);
         if (!d)
-            return Error{
-                path, fieldAt("time_offset_s", offset), QStringLiteral("expected a number of seconds"), {}};
+            return Error{path,
+                         yamlFieldLocation("time_offset_s", offset),
+                         QStringLiteral("expected a number of seconds"),
+                         {}};
         rig.timeOffsetS = *d;
     }
     return rig;

@@ -1,6 +1,7 @@
 #include "code_detector.h"
 
 #include "aruco_marker.h"
+#include "bounded_file.h"
 
 #include <ZXing/ReadBarcode.h>
 
@@ -8,6 +9,7 @@
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -544,6 +546,25 @@ CodeCorners idealCorners(const DetectedCode& code, const CameraModel& camera) {
     CodeCorners corners;
     std::copy(undistorted.begin(), undistorted.end(), corners.begin());
     return corners;
+}
+
+cv::Mat readGreyImage(const QString& path, QString& problem) {
+    auto read = readBoundedFile(path, qint64(256) << 20, QStringLiteral("an image"));
+    if (!read) {
+        problem = read.error().message;
+        return {};
+    }
+    const QByteArray& bytes = read.value();
+    cv::Mat grey;
+    try {
+        grey = cv::imdecode(cv::Mat(1, int(bytes.size()), CV_8UC1, const_cast<char*>(bytes.constData())),
+                            cv::IMREAD_GRAYSCALE);
+    } catch (const cv::Exception&) {
+        grey.release();
+    }
+    if (grey.empty())
+        problem = QStringLiteral("is not a PNG or JPEG image that can be read");
+    return grey;
 }
 
 } // namespace waymark

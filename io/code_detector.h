@@ -83,6 +83,10 @@ bool refineCodeCorners(const cv::Mat& grey, DetectedCode& code);
 /// undistorted when there are no edge points.
 CodeCorners idealCorners(const DetectedCode& code, const CameraModel& camera);
 
+/// A PNG or JPEG file as 8-bit grey pixels (at most 256 MiB, a regular file); an empty image and the
+/// reason in `problem` when it cannot be read.
+cv::Mat readGreyImage(const QString& path, QString& problem);
+
 /// Ideal (undistorted) pixels of image pixels.
 std::vector<Eigen::Vector2d> undistortPixels(const std::vector<Eigen::Vector2d>& pixels,
                                              const CameraModel& camera);

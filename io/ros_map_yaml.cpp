@@ -1,5 +1,7 @@
 #include "ros_map_yaml.h"
 
+#include "yaml_fields.h"
+
 #include <QFile>
 #include <QSaveFile>
 
@@ -11,28 +13,8 @@ namespace waymark {
 
 namespace {
 
-QString lineOf(const YAML::Node& node) {
-    const YAML::Mark mark = node.Mark();
-    return mark.line >= 0 ? QStringLiteral("line %1").arg(mark.line + 1) : QString();
-}
-
 Error fieldError(const QString& path, const YAML::Node& node, const char* field, const QString& message) {
-    QString location = QStringLiteral("field '%1'").arg(QLatin1String(field));
-    const QString line = lineOf(node);
-    if (!line.isEmpty())
-        location += QStringLiteral(" (%1)").arg(line);
-    return Error{path, location, message, {}};
-}
-
-std::optional<double> scalarNumber(const YAML::Node& node) {
-    if (!node.IsScalar())
-        return std::nullopt;
-    try {
-        const double d = node.as<double>();
-        return std::isfinite(d) ? std::optional<double>(d) : std::nullopt;
-    } catch (const YAML::Exception&) {
-        return std::nullopt;
-    }
+    return Error{path, yamlFieldLocation(field, node), message, {}};
 }
 
 } // namespace
@@ -97,7 +79,7 @@ Result<MapMetadata> readMapYaml(const QString& yamlPath) {
                          QStringLiteral("field 'resolution'"),
                          QStringLiteral("missing (metres per cell)"),
                          {}};
-        const auto res = scalarNumber(resolution);
+        const auto res = yamlNumber(resolution);
         if (!res || *res <= 0)
             return fieldError(yamlPath, resolution, "resolution",
                               QStringLiteral("expected a positive number of metres per cell"));
@@ -114,7 +96,7 @@ Result<MapMetadata> readMapYaml(const QString& yamlPath) {
                               QStringLiteral("expected a list of three numbers [x, y, yaw]"));
         double o[3];
         for (std::size_t i = 0; i < 3; ++i) {
-            const auto v = scalarNumber(origin[i]);
+            const auto v = yamlNumber(origin[i]);
             if (!v)
                 return fieldError(yamlPath, origin, "origin",
                                   QStringLiteral("element %1 is not a number").arg(i + 1));
@@ -130,7 +112,7 @@ Result<MapMetadata> readMapYaml(const QString& yamlPath) {
                              QStringLiteral("field '%1'").arg(QLatin1String(key)),
                              QStringLiteral("missing (a probability between 0 and 1)"),
                              {}};
-            const auto v = scalarNumber(node);
+            const auto v = yamlNumber(node);
             if (!v || *v < 0 || *v > 1)
                 return fieldError(yamlPath, node, key, QStringLiteral("expected a number between 0 and 1"));
             *target = *v;

@@ -1,13 +1,12 @@
 #include "run_scanner.h"
 
-#include "bounded_file.h"
 #include "square_pnp.h"
 
 #include "model/vcard.h"
 
 #include <QElapsedTimer>
 
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <atomic>
@@ -21,8 +20,6 @@ namespace waymark {
 
 namespace {
 
-constexpr qint64 kMaxImageBytes = qint64(256) << 20;
-
 struct FrameResult {
     bool opened = false;
     QString problem;
@@ -35,24 +32,10 @@ FrameResult processFrame(const RunFrame& frame, const CameraModel& camera, const
     FrameResult result;
     QElapsedTimer timer;
     timer.start();
-    auto read = readBoundedFile(frame.path, kMaxImageBytes, QStringLiteral("an image"));
-    if (!read) {
-        result.problem = read.error().message;
-        return result;
-    }
-    const QByteArray& bytes = read.value();
-    const cv::Mat encoded(1, int(bytes.size()), CV_8UC1, const_cast<char*>(bytes.constData()));
-    cv::Mat grey;
-    try {
-        grey = cv::imdecode(encoded, cv::IMREAD_GRAYSCALE);
-    } catch (const cv::Exception&) {
-        grey.release();
-    }
+    const cv::Mat grey = readGreyImage(frame.path, result.problem);
     result.decodeS = timer.nsecsElapsed() * 1e-9;
-    if (grey.empty()) {
-        result.problem = QStringLiteral("is not a PNG or JPEG image that can be read");
+    if (grey.empty())
         return result;
-    }
     if ((camera.width && grey.cols != camera.width) || (camera.height && grey.rows != camera.height)) {
         result.problem = QStringLiteral("is %1 × %2 pixels; the calibration is for %3 × %4")
                              .arg(grey.cols)

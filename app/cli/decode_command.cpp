@@ -5,12 +5,11 @@
 #include "io/code_detector.h"
 #include "model/doorplate_template.h"
 
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/core.hpp>
 
 namespace waymark::cli {
 
@@ -63,20 +62,10 @@ int runDecode(const QStringList& args) {
     int exitCode = Success;
     QJsonArray results;
     for (const QString& path : images) {
-        QFile file(path);
-        cv::Mat grey;
-        if (file.open(QIODevice::ReadOnly)) {
-            const QByteArray bytes = file.readAll();
-            try {
-                grey =
-                    cv::imdecode(cv::Mat(1, int(bytes.size()), CV_8UC1, const_cast<char*>(bytes.constData())),
-                                 cv::IMREAD_GRAYSCALE);
-            } catch (const cv::Exception&) {
-                grey.release();
-            }
-        }
+        QString problem;
+        const cv::Mat grey = readGreyImage(path, problem);
         if (grey.empty()) {
-            err() << "waymark decode: " << path << ": cannot be read as a PNG or JPEG image\n";
+            err() << "waymark decode: " << path << ": " << problem << '\n';
             exitCode = UsageOrIo;
             continue;
         }
