@@ -2,6 +2,7 @@
 
 #include "cli.h"
 
+#include "io/pressure_log.h"
 #include "io/project_file.h"
 
 #include <QFileInfo>
@@ -55,6 +56,23 @@ std::optional<LoadedProject> loadProject(const char* command, const QString& pat
     LoadedProject loaded{std::move(project).value(), {}};
     loaded.mapErrors = loadProjectMaps(loaded.project, path);
     return loaded;
+}
+
+std::optional<PressureLog> readPressureLogFor(const char* command, const QString& path, int& exitCode) {
+    if (!QFileInfo(path).isFile()) {
+        err() << "waymark " << command << ": " << path << ": no such file\n";
+        exitCode = UsageOrIo;
+        return std::nullopt;
+    }
+    auto log = readPressureLog(path);
+    if (!log) {
+        printError(command, log.error());
+        exitCode = exitCodeFor(log.error());
+        return std::nullopt;
+    }
+    for (const QString& note : log.value().notes)
+        err() << "waymark " << command << ": " << path << ": " << note << '\n';
+    return std::move(log).value();
 }
 
 } // namespace waymark::cli

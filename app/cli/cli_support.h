@@ -1,5 +1,6 @@
 #pragma once
 
+#include "io/pressure_log.h"
 #include "model/project.h"
 #include "model/result.h"
 
@@ -31,5 +32,9 @@ struct LoadedProject {
 };
 /// Reads a project file for a command; prints the error and sets `exitCode` when it cannot be read.
 std::optional<LoadedProject> loadProject(const char* command, const QString& path, int& exitCode);
+
+/// Reads a pressure log for a command, printing its notes (repairs, the clock used) as warnings; prints the
+/// error and sets `exitCode` when it cannot be read.
+std::optional<PressureLog> readPressureLogFor(const char* command, const QString& path, int& exitCode);
 
 } // namespace waymark::cli

@@ -17,23 +17,6 @@ namespace {
 
 constexpr const char* kCommand = "floors";
 
-std::optional<PressureLog> readLog(const QString& path, int& exitCode) {
-    if (!QFileInfo(path).isFile()) {
-        err() << "waymark floors: " << path << ": no such file\n";
-        exitCode = UsageOrIo;
-        return std::nullopt;
-    }
-    auto log = readPressureLog(path);
-    if (!log) {
-        printError(kCommand, log.error());
-        exitCode = exitCodeFor(log.error());
-        return std::nullopt;
-    }
-    for (const QString& note : log.value().notes)
-        err() << "waymark floors: " << path << ": " << note << '\n';
-    return std::move(log).value();
-}
-
 QString clock(double seconds) {
     const int total = int(seconds);
     return QStringLiteral("%1:%2")
@@ -125,13 +108,13 @@ int runFloors(const QStringList& args) {
 
     int exitCode = Success;
     const QString path = parser.positionalArguments().first();
-    auto log = readLog(path, exitCode);
+    auto log = readPressureLogFor(kCommand, path, exitCode);
     if (!log)
         return exitCode;
     PressureSeries series = log->series;
     std::optional<DriftCorrection> drift;
     if (parser.isSet(reference)) {
-        auto ref = readLog(parser.value(reference), exitCode);
+        auto ref = readPressureLogFor(kCommand, parser.value(reference), exitCode);
         if (!ref)
             return exitCode;
         auto corrected = correctDrift(series, ref->series);

@@ -21,23 +21,6 @@ namespace {
 
 constexpr const char* kCommand = "pressure-map";
 
-std::optional<PressureLog> readLog(const QString& path, int& exitCode) {
-    if (!QFileInfo(path).isFile()) {
-        err() << "waymark pressure-map: " << path << ": no such file\n";
-        exitCode = UsageOrIo;
-        return std::nullopt;
-    }
-    auto log = readPressureLog(path);
-    if (!log) {
-        printError(kCommand, log.error());
-        exitCode = exitCodeFor(log.error());
-        return std::nullopt;
-    }
-    for (const QString& note : log.value().notes)
-        err() << "waymark pressure-map: " << path << ": " << note << '\n';
-    return std::move(log).value();
-}
-
 QJsonArray candidatesJson(const PressureMap& m, const Segmentation& s) {
     QJsonArray list;
     for (std::size_t k = 0; k < m.candidates.size(); ++k) {
@@ -160,12 +143,12 @@ int runPressureMap(const QStringList& args) {
             printError(kCommand, e);
         return Failed;
     }
-    auto log = readLog(parser.value(logOption), exitCode);
+    auto log = readPressureLogFor(kCommand, parser.value(logOption), exitCode);
     if (!log)
         return exitCode;
     PressureSeries series = log->series;
     if (parser.isSet(reference)) {
-        auto ref = readLog(parser.value(reference), exitCode);
+        auto ref = readPressureLogFor(kCommand, parser.value(reference), exitCode);
         if (!ref)
             return exitCode;
         auto corrected = correctDrift(series, ref->series);
