@@ -21,7 +21,6 @@ add_library(waymark_io STATIC
     csv_fields.cpp
     pressure_log.cpp
     pressure_map_image.cpp
-    pressure_trajectory.cpp
     pressure_reference_json.cpp
     project_file.cpp
     project_summary.cpp

@@ -87,7 +87,7 @@ void drawColourLegend(QPainter& painter, const QuantityGrid& grid, MapQuantity q
 } // namespace
 
 QImage renderPressureMap(const Project& project, const LocalMap& map, const PressureMap& layer,
-                         const TimedPath& path, MapQuantity quantity,
+                         const Trajectory& path, MapQuantity quantity,
                          const PressureMapImageOptions& options) {
     QImage image = renderAnnotatedMap(project, map, options.map);
     if (image.isNull())
@@ -104,8 +104,9 @@ QImage renderPressureMap(const Project& project, const LocalMap& map, const Pres
     painter.restore();
     if (options.path) {
         QPainterPath line;
-        for (std::size_t i = 0; i < path.points.size(); ++i) {
-            const QPointF p = toImage.map(QPointF(path.points[i].x, path.points[i].y));
+        const std::vector<StampedPose>& poses = path.samples();
+        for (std::size_t i = 0; i < poses.size(); ++i) {
+            const QPointF p = toImage.map(QPointF(poses[i].position.x(), poses[i].position.y()));
             if (i == 0)
                 line.moveTo(p);
             else

@@ -29,7 +29,7 @@ QTransform layerToMapTransform(const QuantityGrid& grid);
 /// The map with the pressure or temperature layer, the path, the elevator candidates and a colour
 /// legend (thesis §4.5, figures 25–27): what `waymark pressure-map` writes.
 QImage renderPressureMap(const Project& project, const LocalMap& map, const PressureMap& layer,
-                         const TimedPath& path, MapQuantity quantity,
+                         const Trajectory& path, MapQuantity quantity,
                          const PressureMapImageOptions& options = {});
 
 } // namespace waymark

@@ -2,6 +2,7 @@
 # QUndoStack (which Qt 6 keeps in QtGui).
 add_library(waymark_model STATIC
     annotation_plan.cpp
+    elevator_plan.cpp
     code_fusion.cpp
     code_localization.cpp
     code_sighting.cpp

@@ -15,19 +15,25 @@ struct Position {
 
 /// Where the path was at `t` (path time), interpolated between the poses around it; nothing outside the
 /// path's time or in a gap longer than `maxGapS`.
-std::optional<Position> positionAt(const std::vector<PathPoint>& path, double t, double maxGapS) {
-    if (t < path.front().timeS || t > path.back().timeS)
+std::optional<Position> positionAt(const std::vector<StampedPose>& path, double t, double maxGapS) {
+    if (t < path.front().t || t > path.back().t)
         return std::nullopt;
     auto next = std::upper_bound(path.begin(), path.end(), t,
-                                 [](double time, const PathPoint& p) { return time < p.timeS; });
+                                 [](double time, const StampedPose& p) { return time < p.t; });
     if (next == path.end())
-        return Position{path.back().x, path.back().y};
-    const PathPoint& b = *next;
-    const PathPoint& a = *(next - 1);
-    if (b.timeS - a.timeS > maxGapS)
+        return Position{path.back().position.x(), path.back().position.y()};
+    const StampedPose& b = *next;
+    const StampedPose& a = *(next - 1);
+    if (b.t - a.t > maxGapS)
         return std::nullopt;
-    const double u = b.timeS > a.timeS ? (t - a.timeS) / (b.timeS - a.timeS) : 0.0;
-    return Position{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y)};
+    const double u = b.t > a.t ? (t - a.t) / (b.t - a.t) : 0.0;
+    const Eigen::Vector3d at = a.position + u * (b.position - a.position);
+    return Position{at.x(), at.y()};
+}
+
+/// Seconds since 1970 rather than since the run's start (no run lasts 3 years).
+bool hasAbsoluteTimes(const Trajectory& path) {
+    return path.startTime() > 1e8;
 }
 
 Error mapError(const QString& message) {
@@ -36,9 +42,9 @@ Error mapError(const QString& message) {
 
 } // namespace
 
-Result<PressureMap> buildPressureMap(const PressureSeries& log, const TimedPath& path,
+Result<PressureMap> buildPressureMap(const PressureSeries& log, const Trajectory& path,
                                      const Segmentation& segmentation, const PressureMapParameters& p) {
-    if (path.points.size() < 2)
+    if (path.samples().size() < 2)
         return mapError(QStringLiteral("the path needs at least two poses"));
     if (log.empty())
         return mapError(QStringLiteral("the pressure log is empty"));
@@ -51,20 +57,21 @@ Result<PressureMap> buildPressureMap(const PressureSeries& log, const TimedPath&
 
     PressureMap m;
     // Path time = log time + offset.
-    double offset = path.points.front().timeS;
-    if (path.absoluteTimes && log.startEpochS) {
+    double offset = path.startTime();
+    const bool absoluteTimes = hasAbsoluteTimes(path);
+    if (absoluteTimes && log.startEpochS) {
         offset = *log.startEpochS;
         m.alignedByClock = true;
     } else {
         m.notes << QStringLiteral("log and path aligned by their first samples (%1 has no absolute clock)")
-                       .arg(path.absoluteTimes ? QStringLiteral("the log") : QStringLiteral("the path"));
+                       .arg(absoluteTimes ? QStringLiteral("the log") : QStringLiteral("the path"));
     }
 
     // Positions of the samples.
     const std::size_t n = log.size();
     std::vector<Position> at(n, Position{std::numeric_limits<double>::quiet_NaN(), 0.0});
     for (std::size_t i = 0; i < n; ++i) {
-        if (const auto pos = positionAt(path.points, log.timeS[i] + offset, p.maxPoseGapS)) {
+        if (const auto pos = positionAt(path.samples(), log.timeS[i] + offset, p.maxPoseGapS)) {
             at[i] = *pos;
             ++m.samplesMatched;
         }
@@ -75,8 +82,8 @@ Result<PressureMap> buildPressureMap(const PressureSeries& log, const TimedPath&
                                        "%3–%4 s in the path's clock)")
                             .arg(log.timeS.front() + offset, 0, 'f', 1)
                             .arg(log.timeS.back() + offset, 0, 'f', 1)
-                            .arg(path.points.front().timeS, 0, 'f', 1)
-                            .arg(path.points.back().timeS, 0, 'f', 1));
+                            .arg(path.startTime(), 0, 'f', 1)
+                            .arg(path.endTime(), 0, 'f', 1));
 
     // The floor of each sample (−1 in a transition), and the layer's floor.
     std::vector<int> floorOf(n, -1);
@@ -173,7 +180,7 @@ Result<PressureMap> buildPressureMap(const PressureSeries& log, const TimedPath&
         std::vector<Position> ride;
         bool complete = true;
         auto add = [&](double logTime) {
-            if (const auto pos = positionAt(path.points, logTime + offset, p.maxPoseGapS))
+            if (const auto pos = positionAt(path.samples(), logTime + offset, p.maxPoseGapS))
                 ride.push_back(*pos);
             else
                 complete = false;

@@ -3,6 +3,7 @@
 #include "floor_segmentation.h"
 #include "pressure_series.h"
 #include "result.h"
+#include "trajectory.h"
 
 #include <QStringList>
 
@@ -11,19 +12,6 @@
 #include <vector>
 
 namespace waymark {
-
-/// One position of a robot's path: where it was (map frame, metres) at a time.
-struct PathPoint {
-    double timeS = 0;
-    double x = 0;
-    double y = 0;
-};
-
-/// A robot's path in time order (as read from a TUM trajectory).
-struct TimedPath {
-    std::vector<PathPoint> points;
-    bool absoluteTimes = false; ///< times are seconds since 1970, not since the run's start
-};
 
 enum class MapQuantity { Pressure, Temperature };
 
@@ -78,8 +66,9 @@ struct PressureMap {
 /// its time (positions interpolated between poses), the samples of one floor's stays spread over a
 /// radius onto a grid (Gaussian weights, σ = radius/2); and the elevator candidates, the transitions of
 /// `segmentation` during which the robot stood still, clustered by place. `log` should already have the
-/// weather removed (correctDrift) when a reference barometer exists.
-Result<PressureMap> buildPressureMap(const PressureSeries& log, const TimedPath& path,
+/// weather removed (correctDrift) when a reference barometer exists. A path whose times are seconds since
+/// 1970 is matched to the log by the clocks; otherwise both are aligned by their first samples.
+Result<PressureMap> buildPressureMap(const PressureSeries& log, const Trajectory& path,
                                      const Segmentation& segmentation,
                                      const PressureMapParameters& parameters);
 

@@ -5,7 +5,7 @@
 #include "segmentation_matrix.h"
 
 #include "io/pressure_log.h"
-#include "io/pressure_trajectory.h"
+#include "io/tum_trajectory.h"
 #include "io/project_file.h"
 
 #include <QCommandLineParser>
@@ -176,7 +176,7 @@ int main(int argc, char** argv) {
             return fail(route.error().toString());
         run = std::move(route.value().run);
         if (parser.isSet(trajectory))
-            if (auto e = writePressureTrajectory(parser.value(trajectory), route.value().path))
+            if (auto e = writeTumTrajectory(parser.value(trajectory), route.value().path, QStringLiteral("waymark-pressure-sim route run")))
                 return fail(e->toString());
     } else if (name == QLatin1String("week")) {
         run = sim::simulateLongRun(7 * 86400.0, options);

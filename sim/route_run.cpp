@@ -109,24 +109,26 @@ Result<RouteRun> simulateRouteRun(const Project& project, const QString& mapId,
     // Poses: the tour at the start of each stay, then standing in the elevator.
     const double dt = 1.0 / options.poseRateHz;
     const double end = out.run.log.timeS.back();
+    std::vector<StampedPose> poses;
     for (double t = 0.0; t <= end + 1e-9; t += dt) {
         Point2D p = out.elevator;
         for (const auto& [start, stop] : out.run.stays)
             if (t >= start && t < start + tourS)
                 p = along(tour, (t - start) * options.speedMps);
-        out.path.points.push_back({epoch + t, p.x, p.y});
+        poses.push_back(
+            StampedPose{epoch + t, Eigen::Vector3d(p.x, p.y, 0.0), Eigen::Quaterniond::Identity()});
     }
-    out.path.absoluteTimes = true;
+    out.path = Trajectory(poses);
 
     // The warm room at the first POI, where the log was taken.
     const Point2D room = stops[1];
     const double twoSigma2 = 2 * options.roomRadiusM * options.roomRadiusM;
     PressureSeries& log = out.run.log;
     for (std::size_t i = 0; i < log.size(); ++i) {
-        const auto k = std::min(out.path.points.size() - 1, std::size_t(std::lround(log.timeS[i] / dt)));
-        const PathPoint& p = out.path.points[k];
-        const double w =
-            std::exp(-((p.x - room.x) * (p.x - room.x) + (p.y - room.y) * (p.y - room.y)) / twoSigma2);
+        const auto k = std::min(poses.size() - 1, std::size_t(std::lround(log.timeS[i] / dt)));
+        const Eigen::Vector3d& p = poses[k].position;
+        const double w = std::exp(
+            -((p.x() - room.x) * (p.x() - room.x) + (p.y() - room.y) * (p.y() - room.y)) / twoSigma2);
         log.pressureHpa[i] += options.roomOverpressureHpa * w;
         if (log.hasTemperature())
             log.temperatureC[i] += options.warmRoomC * w;

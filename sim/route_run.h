@@ -19,7 +19,7 @@ struct RouteRunOptions {
 /// A pressure log with the robot's path beside it.
 struct RouteRun {
     SimulatedRun run;
-    TimedPath path;   ///< map-frame positions, absolute times (the log's clock)
+    Trajectory path;  ///< map-frame positions, absolute times (the log's clock)
     Point2D elevator; ///< where it rode (the switching node it used)
 };
 

@@ -121,6 +121,7 @@ waymark_test(waymark_tag_designer_tests
 waymark_test(waymark_floors_tests
     SOURCES floors/pressure_log_test.cpp floors/floor_segmentation_test.cpp floors/vertical_localization_test.cpp
             floors/floor_import_test.cpp floors/segmentation_matrix_test.cpp floors/pressure_map_test.cpp
+            floors/elevator_plan_test.cpp
     LIBS waymark_sim waymark_io waymark_model)
 
 # The floor stack widgets and VTK rendering: a QApplication on the real (Xvfb) display with VTK's

@@ -4,7 +4,7 @@
 
 #include "io/pressure_log.h"
 #include "io/pressure_map_image.h"
-#include "io/pressure_trajectory.h"
+#include "io/tum_trajectory.h"
 #include "model/floor_segmentation.h"
 #include "model/pressure_drift.h"
 #include "model/pressure_map.h"
@@ -167,7 +167,7 @@ int runPressureMap(const QStringList& args) {
         printError(kCommand, e);
         return Failed;
     }
-    auto path = readPressureTrajectory(parser.value(trajectory));
+    auto path = readTumTrajectory(parser.value(trajectory));
     if (!path) {
         printError(kCommand, path.error());
         return exitCodeFor(path.error());

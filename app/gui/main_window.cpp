@@ -12,6 +12,7 @@
 #include "schedule_editor.h"
 #include "undo_shortcuts.h"
 
+#include "widgets/floor_stack/floor_stack_view.h"
 #include "widgets/map_editor/annotation_item.h"
 #include "widgets/map_editor/map_scene.h"
 #include "widgets/map_editor/map_view.h"
@@ -214,6 +215,13 @@ void MainWindow::createActions() {
             return;
         auto* dialog = new PressureLayerDialog(m_scene.get(), this);
         dialog->setAttribute(Qt::WA_DeleteOnClose);
+        connect(dialog, &PressureLayerDialog::layerChanged, this, [this, dialog](const QString& mapId) {
+            QuantityLayer& layer = m_quantityLayers[mapId];
+            layer.grid = dialog->layer()->grid;
+            layer.quantity = dialog->quantity();
+            if (m_floorStack)
+                m_floorStack->setQuantityLayer(mapId, &layer.grid, layer.quantity);
+        });
         connect(m_scene.get(), &QObject::destroyed, dialog, &QWidget::close); // another map opened
         dialog->show();
     });

@@ -4,6 +4,7 @@
 
 #include "io/grid_image.h"
 #include "model/document.h"
+#include "model/pressure_map.h"
 #include "model/result.h"
 #include "model/robot_report.h"
 #include "widgets/map_editor/selection_model.h"
@@ -11,6 +12,7 @@
 #include <QMainWindow>
 #include <QPointer>
 
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -149,6 +151,12 @@ private:
     SimulatedFleet* m_simulator = nullptr;
     QAction* m_simulateAction = nullptr;
     qint64 m_lastStackRobotsMs = 0;
+    /// The pressure or temperature layers built this session, by map: shown on the floor stack too.
+    struct QuantityLayer {
+        QuantityGrid grid;
+        MapQuantity quantity = MapQuantity::Pressure;
+    };
+    std::map<QString, QuantityLayer> m_quantityLayers;
     MapsFloorsDock* m_mapsFloors = nullptr;
     AnnotationsDock* m_annotations = nullptr;
     PropertiesDock* m_properties = nullptr;

@@ -127,6 +127,8 @@ FloorStackView* MainWindow::showFloorStack() {
         m_centralTabs->insertTab(1, m_floorStack, QStringLiteral("Floor stack"));
         m_centralTabs->blockSignals(false);
         updateRouteOverlays();
+        for (const auto& [mapId, layer] : m_quantityLayers)
+            m_floorStack->setQuantityLayer(mapId, &layer.grid, layer.quantity);
     }
     m_centralTabs->setCurrentIndex(1);
     return m_floorStack;

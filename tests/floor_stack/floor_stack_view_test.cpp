@@ -7,6 +7,9 @@
 
 #include "io/project_file.h"
 #include "model/document.h"
+#include "model/floor_segmentation.h"
+#include "model/pressure_map.h"
+#include "sim/route_run.h"
 
 #include "support/test_files.h"
 
@@ -22,11 +25,14 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
+#include <vtkScalarBarActor.h>
 #include <vtkStdString.h>
 #include <vtkTextProperty.h>
 #include <vtkTextRenderer.h>
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 using namespace waymark;
 
@@ -294,4 +300,76 @@ TEST(FloorStackView, LabelsDoNotOverlapEveryFloorAndRobotIsNamed) {
                                     [&](const ShownLabel& l) { return l.text == r.label; }))
                 << toString(preset).toStdString() << ": " << r.label.toStdString() << " hidden";
     }
+}
+
+TEST(FloorStackView, ShowsAPressureLayerOnItsMapsPlaneWithALegend) {
+    // The temperature map of a route run on the 1st floor's Waiting Room map (nothing above it to hide
+    // it): coloured cells over the plane (just above it), a legend; removed, the stack is as it was.
+    Shown s;
+    const QString waiting = QStringLiteral("waiting");
+    auto route = sim::simulateRouteRun(s.doc->project(), waiting, sim::PressureSimOptions{});
+    ASSERT_TRUE(route);
+    auto segmentation = segmentPressure(route.value().run.log);
+    ASSERT_TRUE(segmentation);
+    PressureMapParameters p;
+    p.quantity = MapQuantity::Temperature;
+    auto layer = buildPressureMap(route.value().run.log, route.value().path, segmentation.value(), p);
+    ASSERT_TRUE(layer);
+    s.view.setCamera(CameraPreset::Top);
+    FloorStackOptions unlabelled = s.view.scene().options();
+    unlabelled.labels = false; // the names would cover cells
+    s.view.scene().setOptions(s.doc->project(), unlabelled);
+    const QImage before = s.grab();
+    s.view.setQuantityLayer(waiting, &layer.value().grid, MapQuantity::Temperature);
+    vtkActor* actor = s.view.scene().quantityLayerActor(waiting);
+    ASSERT_TRUE(actor);
+    EXPECT_TRUE(actor->GetVisibility());
+    // Above the floor's planes (five maps on the 1st floor, each 0.02 m over the one before), in the map's
+    // frame.
+    vtkMatrix4x4* plane = s.view.scene().mapActor(waiting)->GetUserMatrix();
+    vtkMatrix4x4* over = actor->GetUserMatrix();
+    ASSERT_TRUE(plane && over);
+    EXPECT_NEAR(over->GetElement(2, 3), s.view.scene().layout().map(waiting)->mapToWorld[3][2] + 0.1, 1e-9);
+    EXPECT_GT(over->GetElement(2, 3), plane->GetElement(2, 3));
+    EXPECT_DOUBLE_EQ(over->GetElement(0, 3), plane->GetElement(0, 3));
+    EXPECT_DOUBLE_EQ(over->GetElement(0, 0), plane->GetElement(0, 0));
+    int legends = 0;
+    vtkPropCollection* props = s.view.glWidget()->renderer()->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* prop = props->GetNextProp())
+        legends += vtkScalarBarActor::SafeDownCast(prop) ? 1 : 0;
+    EXPECT_EQ(legends, 1);
+
+    const QImage with = s.grab();
+    test::saveScreenshot(with, QStringLiteral("floor_stack_pressure_layer.png"));
+    // Where the layer's cells have values, the plane turned from the map's colours to viridis.
+    const QuantityGrid& g = layer.value().grid;
+    const StackMapPlacement* placement = s.view.scene().layout().map(waiting);
+    ASSERT_TRUE(placement);
+    int cells = 0, coloured = 0;
+    for (int row = 0; row < g.height; row += 2)
+        for (int column = 0; column < g.width; column += 2) {
+            if (std::isnan(g.at(column, row)))
+                continue;
+            const glm::dvec4 world =
+                placement->mapToWorld *
+                glm::dvec4(g.originX + (column + 0.5) * g.cellM, g.originY + (row + 0.5) * g.cellM, 0.0, 1.0);
+            const auto [x, y] = s.display({world.x, world.y, world.z});
+            const QPoint at(x, with.height() - 1 - y);
+            if (!with.rect().contains(at))
+                continue;
+            ++cells;
+            coloured += with.pixelColor(at) != before.pixelColor(at) && with.pixelColor(at).saturation() > 60;
+        }
+    ASSERT_GT(cells, 100);
+    EXPECT_GT(coloured, cells * 8 / 10); // the pins and tags cover some
+
+    s.view.setQuantityLayer(waiting, nullptr, MapQuantity::Temperature);
+    EXPECT_FALSE(s.view.scene().quantityLayerActor(waiting));
+    const QImage after = s.grab();
+    int differing = 0;
+    for (int y = 0; y < after.height(); y += 2)
+        for (int x = 0; x < after.width(); x += 2)
+            differing += after.pixel(x, y) != before.pixel(x, y) ? 1 : 0;
+    EXPECT_LT(differing, 20);
 }

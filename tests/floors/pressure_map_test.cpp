@@ -1,7 +1,7 @@
 // Pressure and temperature maps (thesis §4.5) and elevator candidates: TUM trajectories, samples placed
 // on the path, the grid, and rides found where the robot stood still.
-#include "io/pressure_trajectory.h"
 #include "io/project_file.h"
+#include "io/tum_trajectory.h"
 #include "model/floor_segmentation.h"
 #include "model/pressure_map.h"
 #include "sim/route_run.h"
@@ -15,46 +15,46 @@
 
 using namespace waymark;
 
-TEST(TumTrajectory, ReadsPosesSkippingCommentsAndRefusesBadLinesByNumber) {
-    auto t = parsePressureTrajectory("# ground truth trajectory\n"
-                                     "# timestamp tx ty tz qx qy qz qw\n"
-                                     "1772438400.000000 1.0 2.0 0.0 0 0 0 1\n"
-                                     "\n"
-                                     "1772438400.100000 1.05 2.0 0.0 0 0 0.0499792 0.9987503\n",
-                                     QStringLiteral("trajectory.txt"));
-    ASSERT_TRUE(t) << t.error().toString().toStdString();
-    ASSERT_EQ(t.value().points.size(), 2u);
-    EXPECT_TRUE(t.value().absoluteTimes);
-    EXPECT_DOUBLE_EQ(t.value().points[1].x, 1.05);
-    EXPECT_NEAR(t.value().points[1].timeS, 1772438400.1, 1e-6);
+namespace {
 
-    auto fields = parsePressureTrajectory("0 1 2 3 0 0 0 1\n1 1 2 3 0 0 1\n", QStringLiteral("t.txt"));
-    ASSERT_FALSE(fields);
-    EXPECT_EQ(fields.error().location, QStringLiteral("line 2"));
-    EXPECT_TRUE(fields.error().message.contains(QStringLiteral("found 7 field(s)")));
-    auto number = parsePressureTrajectory("0 1 2 3 0 0 0 1\n1 1 x 3 0 0 0 1\n", QStringLiteral("t.txt"));
-    ASSERT_FALSE(number);
-    EXPECT_TRUE(number.error().message.contains(QStringLiteral("field 3 “x”")));
-    auto back = parsePressureTrajectory("5 1 2 3 0 0 0 1\n6 1 2 3 0 0 0 1\n4 1 2 3 0 0 0 1\n",
-                                        QStringLiteral("t.txt"));
-    ASSERT_FALSE(back);
-    EXPECT_EQ(back.error().location, QStringLiteral("line 3"));
-    EXPECT_FALSE(parsePressureTrajectory("# nothing\n", QStringLiteral("t.txt")));
+/// A path along a line: poses every `dt` s from `t0`, moving `step` m in x each time, at height y.
+Trajectory straightPath(double t0, double dt, int steps, double step, double y) {
+    std::vector<StampedPose> poses;
+    for (int i = 0; i <= steps; ++i)
+        poses.push_back({t0 + dt * i, Eigen::Vector3d(step * i, y, 0.0), Eigen::Quaterniond::Identity()});
+    return Trajectory(poses);
 }
 
-TEST(TumTrajectory, RoundTrips) {
-    TimedPath path;
-    for (int i = 0; i < 50; ++i)
-        path.points.push_back({1772438400.0 + 0.1 * i, 0.5 * i, -0.25 * i});
+} // namespace
+
+TEST(PressureMap, APathReadFromATumFileWithEpochTimesIsMatchedByTheClock) {
+    // The TUM file as the simulator writes it; the log starts 0.5 s after the path, by its own clock.
     QTemporaryDir dir;
-    ASSERT_FALSE(writePressureTrajectory(dir.filePath(QStringLiteral("t.txt")), path));
-    auto back = readPressureTrajectory(dir.filePath(QStringLiteral("t.txt")));
-    ASSERT_TRUE(back);
-    ASSERT_EQ(back.value().points.size(), 50u);
-    for (int i = 0; i < 50; ++i) {
-        EXPECT_NEAR(back.value().points[std::size_t(i)].timeS, path.points[std::size_t(i)].timeS, 1e-6);
-        EXPECT_NEAR(back.value().points[std::size_t(i)].y, path.points[std::size_t(i)].y, 1e-4);
+    const QString file = dir.filePath(QStringLiteral("trajectory.txt"));
+    ASSERT_FALSE(writeTumTrajectory(file, straightPath(1772438400.0, 0.2, 1000, 0.02, 3.0)));
+    auto path = readTumTrajectory(file);
+    ASSERT_TRUE(path) << path.error().toString().toStdString();
+    PressureSeries log;
+    log.startEpochS = 1772438400.0 + 0.5;
+    for (int i = 0; i < 100; ++i) {
+        log.timeS.push_back(i);
+        log.pressureHpa.push_back(1000.0);
     }
+    auto s = segmentPressure(log);
+    ASSERT_TRUE(s);
+    auto m = buildPressureMap(log, path.value(), s.value(), {});
+    ASSERT_TRUE(m) << m.error().toString().toStdString();
+    EXPECT_TRUE(m.value().alignedByClock);
+
+    // The same path with times from the run's start: aligned by the first samples, and said so.
+    ASSERT_FALSE(writeTumTrajectory(file, straightPath(0.0, 0.2, 1000, 0.02, 3.0)));
+    auto relative = readTumTrajectory(file);
+    ASSERT_TRUE(relative);
+    auto r = buildPressureMap(log, relative.value(), s.value(), {});
+    ASSERT_TRUE(r);
+    EXPECT_FALSE(r.value().alignedByClock);
+    ASSERT_FALSE(r.value().notes.isEmpty());
+    EXPECT_TRUE(r.value().notes.front().contains(QStringLiteral("the path has no absolute clock")));
 }
 
 TEST(PressureMap, APressureGradientAlongThePathIsMappedWhereItWasMeasured) {
@@ -62,10 +62,7 @@ TEST(PressureMap, APressureGradientAlongThePathIsMappedWhereItWasMeasured) {
     // path's poses come at 5 Hz, the log at 1 Hz with its own clock offset.
     PressureSeries log;
     log.startEpochS = 1772438400.0 + 0.5;
-    TimedPath path;
-    path.absoluteTimes = true;
-    for (int i = 0; i <= 1000; ++i)
-        path.points.push_back({1772438400.0 + 0.2 * i, 0.02 * i, 3.0});
+    const Trajectory path = straightPath(1772438400.0, 0.2, 1000, 0.02, 3.0);
     for (int i = 0; i < 199; ++i) {
         const double x = 0.1 * (i + 0.5);
         log.timeS.push_back(i);
@@ -96,9 +93,7 @@ TEST(PressureMap, APressureGradientAlongThePathIsMappedWhereItWasMeasured) {
     auto temperature = p;
     temperature.quantity = MapQuantity::Temperature;
     EXPECT_FALSE(buildPressureMap(log, path, s.value(), temperature)); // no temperature column
-    TimedPath later = path;
-    for (PathPoint& q : later.points)
-        q.timeS += 3600;
+    const Trajectory later = straightPath(1772438400.0 + 3600, 0.2, 1000, 0.02, 3.0);
     auto off = buildPressureMap(log, later, s.value(), p);
     ASSERT_FALSE(off);
     EXPECT_TRUE(off.error().message.contains(QStringLiteral("within the path's time")));

@@ -67,16 +67,17 @@ TEST(QuantityLayer, ShowsTheTemperatureWhereTheRobotDroveAndTheElevator) {
         with.save(QDir(dir).filePath(QStringLiteral("quantity-layer.png")));
     // Along the path, away from the annotations, the map turns from grey to colour.
     QPoint at;
-    for (const PathPoint& q : route.value().path.points) {
+    for (const StampedPose& pose : route.value().path.samples()) {
+        const Eigen::Vector3d& q = pose.position;
         bool clear = true;
         for (const Poi* poi : doc.project().poisOnMap(QStringLiteral("entrance")))
-            clear = clear && std::hypot(q.x - poi->pose.x, q.y - poi->pose.y) > 3.0;
+            clear = clear && std::hypot(q.x() - poi->pose.x, q.y() - poi->pose.y) > 3.0;
         for (const SwitchingNode* node : doc.project().switchingNodesOnMap(QStringLiteral("entrance"))) {
             const Pose2D p = node->placements.value(QStringLiteral("entrance"));
-            clear = clear && std::hypot(q.x - p.x, q.y - p.y) > 3.0;
+            clear = clear && std::hypot(q.x() - p.x, q.y() - p.y) > 3.0;
         }
         if (clear) {
-            at = (scene.toScene({q.x, q.y}) - scene.sceneRect().topLeft()).toPoint();
+            at = (scene.toScene({q.x(), q.y()}) - scene.sceneRect().topLeft()).toPoint();
             break;
         }
     }

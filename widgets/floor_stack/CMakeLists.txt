@@ -5,14 +5,14 @@
 # VTK's own Qt support module is built for Qt 5: never link it; the bridge is vtk_gl_window.
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMath
              CommonTransforms FiltersCore FiltersSources RenderingCore RenderingOpenGL2 RenderingFreeType
-             InteractionStyle)
+             RenderingAnnotation InteractionStyle)
 find_package(glm REQUIRED)
 find_package(X11 REQUIRED)
 
 set(WAYMARK_VTK_TARGETS
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath VTK::CommonTransforms
     VTK::FiltersCore VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType
-    VTK::InteractionStyle)
+    VTK::RenderingAnnotation VTK::InteractionStyle)
 
 add_library(waymark_floor_scene STATIC
     floor_stack_scene.cpp
@@ -20,6 +20,7 @@ add_library(waymark_floor_scene STATIC
     map_texture.cpp
     stack_image.cpp
     stack_layout.cpp
+    stack_quantity_layer.cpp
 )
 target_link_libraries(waymark_floor_scene PUBLIC waymark_io waymark_model Qt6::Gui glm::glm ${WAYMARK_VTK_TARGETS}
                                           PRIVATE X11::X11)

@@ -2,6 +2,7 @@
 
 #include "label_declutter.h"
 #include "map_texture.h"
+#include "stack_quantity_layer.h"
 
 #include <vtkActor.h>
 #include <vtkBillboardTextActor3D.h>
@@ -19,6 +20,7 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
 #include <vtkTexture.h>
 #include <vtkTubeFilter.h>
@@ -297,6 +299,8 @@ void FloorStackScene::syncMaps(const Project& project) {
         if (!m_layout.map(it->first)) {
             m_renderer->RemoveActor(it->second.plane);
             m_labelLayer->RemoveActor(it->second.label);
+            if (const auto layer = m_layers.find(it->first); layer != m_layers.end())
+                layer->second->VisibilityOff();
             it = m_maps.erase(it);
         } else {
             ++it;
@@ -345,6 +349,7 @@ void FloorStackScene::syncMaps(const Project& project) {
         glm::dmat4 m = placement.mapToWorld;
         m[3][2] += 0.02 * index;
         props.plane->SetUserMatrix(toVtk(m));
+        placeLayer(mapId);
         const double* tint = floorTint(floorIndex[placement.floorId]);
         props.plane->GetProperty()->SetColor(tint[0], tint[1], tint[2]);
         props.plane->GetProperty()->SetOpacity(m_options.mapOpacity);
@@ -740,6 +745,47 @@ std::optional<glm::dvec3> FloorStackScene::poiPosition(const QString& poiId) con
 vtkActor* FloorStackScene::mapActor(const QString& mapId) const {
     const auto it = m_maps.find(mapId);
     return it == m_maps.end() ? nullptr : it->second.plane.Get();
+}
+
+void FloorStackScene::setQuantityLayer(const QString& mapId, const QuantityGrid* grid, MapQuantity quantity) {
+    if (const auto old = m_layers.find(mapId); old != m_layers.end()) {
+        m_renderer->RemoveActor(old->second);
+        m_layers.erase(old);
+    }
+    if (m_legend) {
+        m_renderer->RemoveViewProp(m_legend);
+        m_legend = nullptr;
+    }
+    if (!grid || grid->cellsWithValue == 0)
+        return;
+    vtkSmartPointer<vtkActor> layer = makeQuantityLayerActor(*grid);
+    layer->VisibilityOff(); // until its map's plane places it
+    m_renderer->AddActor(layer);
+    m_layers[mapId] = layer;
+    m_legend = makeQuantityLegend(*grid, quantity);
+    m_renderer->AddViewProp(m_legend);
+    placeLayer(mapId);
+}
+
+void FloorStackScene::placeLayer(const QString& mapId) {
+    const auto layer = m_layers.find(mapId);
+    const StackMapPlacement* placement = m_layout.map(mapId);
+    if (layer == m_layers.end() || !placement)
+        return;
+    // Over every map plane of the floor (syncMaps lifts each 0.02 m above the one before), so that the
+    // other maps' unknown cells do not hide it.
+    int onFloor = 0;
+    for (const auto& [id, other] : m_layout.maps())
+        onFloor += other.floorId == placement->floorId ? 1 : 0;
+    glm::dmat4 m = placement->mapToWorld;
+    m[3][2] += 0.02 * onFloor;
+    layer->second->SetUserMatrix(toVtk(m));
+    layer->second->VisibilityOn();
+}
+
+vtkActor* FloorStackScene::quantityLayerActor(const QString& mapId) const {
+    const auto it = m_layers.find(mapId);
+    return it == m_layers.end() ? nullptr : it->second.Get();
 }
 
 } // namespace waymark

@@ -3,6 +3,7 @@
 #include "stack_layout.h"
 
 #include "model/document_change.h"
+#include "model/pressure_map.h"
 #include "model/project.h"
 
 #include <QString>
@@ -23,6 +24,7 @@ class vtkPolyDataMapper;
 class vtkProp;
 class vtkRenderer;
 class vtkTexture;
+class vtkScalarBarActor;
 
 namespace waymark {
 
@@ -104,6 +106,12 @@ public:
     /// The actor of a map's plane (null if the map is not shown), for tests.
     vtkActor* mapActor(const QString& mapId) const;
 
+    /// Puts a pressure or temperature layer (thesis §4.5) over a map's plane, in place of the one it had,
+    /// with its colour legend (the last layer set); null removes it. A map leaving the stack hides it.
+    void setQuantityLayer(const QString& mapId, const QuantityGrid* grid, MapQuantity quantity);
+    /// The actor of a map's layer (null if it has none), for tests.
+    vtkActor* quantityLayerActor(const QString& mapId) const;
+
 private:
     struct MapProps {
         vtkSmartPointer<vtkActor> plane;
@@ -130,6 +138,8 @@ private:
     void syncConnector(const Project& project, const QString& id);
     void syncAllMarkers(const Project& project);
     void rebuildRoute();
+    /// Puts a map's layer on its plane (when both exist).
+    void placeLayer(const QString& mapId);
     void rebuildRobots();
     void removeMarker(Marker& marker);
     /// All pins as one actor (one draw for hundreds of POIs); a cell array says whose each cone is.
@@ -165,6 +175,8 @@ private:
     double m_glyphSize = 1.0;
     Stats m_stats;
     vtkSmartPointer<vtkCallbackCommand> m_declutter;
+    std::map<QString, vtkSmartPointer<vtkActor>> m_layers; ///< pressure or temperature layers, by map
+    vtkSmartPointer<vtkScalarBarActor> m_legend;
 };
 
 } // namespace waymark

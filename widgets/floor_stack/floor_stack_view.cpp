@@ -135,6 +135,11 @@ void FloorStackView::setRobots(std::vector<StackRobot> robots) {
     m_gl->requestRender();
 }
 
+void FloorStackView::setQuantityLayer(const QString& mapId, const QuantityGrid* grid, MapQuantity quantity) {
+    m_scene->setQuantityLayer(mapId, grid, quantity);
+    m_gl->requestRender();
+}
+
 void FloorStackView::setSelectedPoi(const QString& poiId) {
     m_scene->setSelectedPoi(m_document->project(), poiId);
     m_gl->requestRender();

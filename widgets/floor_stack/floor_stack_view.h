@@ -33,6 +33,8 @@ public:
     void setRoute(std::vector<StackRouteLeg> route);
     void setSelectedPoi(const QString& poiId);
     void setRobots(std::vector<StackRobot> robots);
+    /// A pressure or temperature layer over a map's plane (null removes it); see FloorStackScene.
+    void setQuantityLayer(const QString& mapId, const QuantityGrid* grid, MapQuantity quantity);
     void setCamera(CameraPreset preset);
     void setExaggeration(double factor);
     double exaggeration() const;
