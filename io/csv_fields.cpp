@@ -1,8 +1,11 @@
 #include "csv_fields.h"
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace waymark::csv {
 
@@ -34,6 +37,34 @@ long long daysFromCivil(int y, int m, int d) {
     return era * 146097 + (long long)doe - 719468;
 }
 
+constexpr std::uint64_t kOnes = 0x0101010101010101ULL;
+constexpr std::uint64_t kHighBits = 0x8080808080808080ULL;
+
+/// The high bit of each byte of `word` that equals `c` (exact up to the lowest one: a borrow can mark
+/// bytes above a match, never below it).
+inline std::uint64_t bytesEqual(std::uint64_t word, char c) {
+    const std::uint64_t x = word ^ (kOnes * static_cast<unsigned char>(c));
+    return (x - kOnes) & ~x & kHighBits;
+}
+
+/// The first delimiter, newline or quote at or after `p` (`end` when none): eight bytes at a time.
+const char* nextSpecial(const char* p, const char* end, char delimiter) {
+    while (end - p >= 8) {
+        std::uint64_t word;
+        std::memcpy(&word, p, 8);
+        if constexpr (std::endian::native == std::endian::big)
+            word = __builtin_bswap64(word); // so that the lowest bit is the first byte
+        const std::uint64_t hits =
+            bytesEqual(word, delimiter) | bytesEqual(word, '\n') | bytesEqual(word, '"');
+        if (hits)
+            return p + std::countr_zero(hits) / 8;
+        p += 8;
+    }
+    while (p < end && *p != delimiter && *p != '\n' && *p != '"')
+        ++p;
+    return p;
+}
+
 } // namespace
 
 std::string_view trim(std::string_view s) {
@@ -60,6 +91,34 @@ void splitLine(std::string_view line, char delimiter, std::vector<std::string_vi
         }
     }
     fields.push_back(trim(line.substr(start)));
+}
+
+std::size_t splitNextLine(std::string_view text, std::size_t pos, char delimiter,
+                          std::vector<std::string_view>& fields, std::string_view& line) {
+    fields.clear();
+    const char* const begin = text.data() + pos;
+    const char* const end = text.data() + text.size();
+    const char* start = begin;
+    const char* p = begin;
+    bool quoted = false;
+    for (;;) {
+        p = nextSpecial(p, end, delimiter);
+        if (p == end)
+            break;
+        const char c = *p;
+        if (c == '\n')
+            break;
+        if (c == '"') {
+            quoted = !quoted;
+        } else if (!quoted) {
+            fields.push_back(trim(std::string_view(start, std::size_t(p - start))));
+            start = p + 1;
+        }
+        ++p;
+    }
+    fields.push_back(trim(std::string_view(start, std::size_t(p - start))));
+    line = std::string_view(begin, std::size_t(p - begin));
+    return p < end ? std::size_t(p - text.data()) + 1 : text.size();
 }
 
 NumberParse parseNumber(std::string_view s, bool decimalComma, double& out) {

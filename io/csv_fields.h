@@ -15,6 +15,12 @@ std::string_view trim(std::string_view s);
 /// write none).
 void splitLine(std::string_view line, char delimiter, std::vector<std::string_view>& fields);
 
+/// The line of `text` that starts at `pos` (without its '\n') into `line` and its fields, as splitLine
+/// makes them, into `fields`, in one pass over it (a week of 10 Hz samples is 6 million lines); returns
+/// where the next line starts.
+std::size_t splitNextLine(std::string_view text, std::size_t pos, char delimiter,
+                          std::vector<std::string_view>& fields, std::string_view& line);
+
 enum class NumberParse { Ok, Missing, Invalid };
 
 /// A decimal number ("1.5", "1,5" with `decimalComma`, "1.68164E+18"); "nan", "inf" and "" are Missing.

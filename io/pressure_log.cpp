@@ -2,6 +2,8 @@
 
 #include "csv_fields.h"
 
+#include "model/huge_pages.h"
+
 #include <QFile>
 #include <QSaveFile>
 
@@ -349,11 +351,11 @@ Result<PressureLog> parsePressureLog(std::string_view text, const QString& path)
         temperatures.clear();
         lines.clear();
         const std::size_t estimate = text.size() / std::max<std::size_t>(8, header.size() / 2 + 4);
-        times.reserve(estimate);
-        pressures.reserve(estimate);
-        lines.reserve(estimate);
+        reserveHugePages(times, estimate);
+        reserveHugePages(pressures, estimate);
+        reserveHugePages(lines, estimate);
         if (temperature.index >= 0)
-            temperatures.reserve(estimate);
+            reserveHugePages(temperatures, estimate);
         std::size_t missing = 0;
         auto note = [&](int line, const QString& message) {
             if (log.notes.size() < kMaxNotes)
@@ -368,11 +370,11 @@ Result<PressureLog> parsePressureLog(std::string_view text, const QString& path)
         pos = dataStart;
         lineNumber = dataStartLine;
         std::string_view line;
-        while (nextLine(line)) {
-            // Fast path: no quotes, split by hand.
+        while (pos < text.size()) {
+            pos = splitNextLine(text, pos, delimiter, fields, line);
+            ++lineNumber;
             if (line.empty() || (line.size() == 1 && line[0] == '\r'))
                 continue;
-            splitLine(line, delimiter, fields);
             if (fields.size() == 1 && fields[0].empty())
                 continue;
             ++log.dataRows;

@@ -14,6 +14,7 @@ add_library(waymark_model STATIC
     floor_import.cpp
     field_rules.cpp
     floor_segmentation.cpp
+    huge_pages.cpp
     pressure_changepoints.cpp
     pressure_map.cpp
     edge_cost_schedule.cpp

@@ -182,6 +182,37 @@ double medianSampleIntervalS(const PressureSeries& series) {
     return median(dt);
 }
 
+std::vector<double> segmentationSignal(const PressureSeries& series, const Segmentation& s) {
+    if (s.smoothedHpa.size() == series.size() || s.segments.empty())
+        return s.smoothedHpa;
+    const std::size_t n = series.size();
+    std::vector<double> signal(n, s.segments.front().meanHpa);
+    std::size_t i = 0;
+    for (std::size_t k = 0; k < s.segments.size(); ++k) {
+        const FloorSegment& here = s.segments[k];
+        const FloorSegment* next = k + 1 < s.segments.size() ? &s.segments[k + 1] : nullptr;
+        const std::size_t until = next ? next->firstSample : n;
+        for (; i < until && i < n; ++i) {
+            const double t = series.timeS[i];
+            if (!next || t <= here.endS) {
+                signal[i] = here.meanHpa;
+            } else {
+                const double u =
+                    next->startS > here.endS ? (t - here.endS) / (next->startS - here.endS) : 1.0;
+                signal[i] = here.meanHpa + (next->meanHpa - here.meanHpa) * std::min(1.0, u);
+            }
+        }
+    }
+    return signal;
+}
+
+std::vector<double> signalChanges(const std::vector<double>& signal) {
+    std::vector<double> changes(signal.size(), 0.0);
+    for (std::size_t t = 1; t < signal.size(); ++t)
+        changes[t] = std::abs(signal[t] - signal[t - 1]);
+    return changes;
+}
+
 std::vector<double> doubleExponentialSmoothing(const std::vector<double>& y, double alpha, double gamma) {
     std::vector<double> s(y.size());
     if (y.empty())
@@ -430,10 +461,6 @@ Result<Segmentation> segmentPressure(const PressureSeries& series, const Segment
         cp.sameLevelHpa = parameters.sameFloorHpa;
         cp.minPlateauS = r.minPlateauS;
         ChangePoints found = findPlateaus(series, cp);
-        r.smoothedHpa = std::move(found.fittedHpa);
-        r.deltaHpa.assign(n, 0.0);
-        for (std::size_t t = 1; t < n; ++t)
-            r.deltaHpa[t] = std::abs(r.smoothedHpa[t] - r.smoothedHpa[t - 1]);
         r.noiseScale = found.noiseHpa;
         r.threshold = parameters.minRateHpaPerS * r.sampleIntervalS;
         for (const PlateauSpan& span : found.plateaus) {

@@ -103,11 +103,12 @@ struct Segmentation {
     double edgeTrimS = 0;
     double temperatureK = 0;
     double sampleIntervalS = 0;
-    std::vector<double> smoothedHpa; ///< S_t (change points: the fitted levels and ramps)
-    std::vector<double> deltaHpa;    ///< ΔP_t = |S_t − S_{t−1}|, deltaHpa[0] = 0
-    double noiseLocation = 0;        ///< μ (thesis) or median (robust) of ΔP; 0 for change points
-    double noiseScale = 0; ///< σ (thesis) or 1.4826·MAD (robust) of ΔP; the raw σ (change points)
-    double threshold = 0;  ///< hPa per sample (change points: the minimum rate per sample)
+    /// S_t of the smoothed methods; empty for change points (segmentationSignal builds theirs).
+    std::vector<double> smoothedHpa;
+    std::vector<double> deltaHpa; ///< ΔP_t = |S_t − S_{t−1}|, deltaHpa[0] = 0; empty for change points
+    double noiseLocation = 0;     ///< μ (thesis) or median (robust) of ΔP; 0 for change points
+    double noiseScale = 0;        ///< σ (thesis) or 1.4826·MAD (robust) of ΔP; the raw σ (change points)
+    double threshold = 0;         ///< hPa per sample (change points: the minimum rate per sample)
     std::vector<Transition> transitions;
     std::vector<FloorSegment> segments; ///< in time order
     std::vector<DetectedFloor> floors;  ///< by order, lowest first
@@ -122,6 +123,13 @@ struct Segmentation {
 /// hypsometric equation. Fails on fewer than three samples or invalid parameters.
 Result<Segmentation> segmentPressure(const PressureSeries& series,
                                      const SegmentationParameters& parameters = {});
+
+/// The signal a segmentation judged, per sample of `series` (for the plot a user checks): S_t of the
+/// smoothed methods or, for change points, the segments' levels joined by linear ramps across the
+/// transitions. Built on demand rather than kept: a week at 10 Hz would carry 100 MB nobody looks at.
+std::vector<double> segmentationSignal(const PressureSeries& series, const Segmentation& segmentation);
+/// The signal's change per sample, |x_t − x_{t−1}| (0 for the first).
+std::vector<double> signalChanges(const std::vector<double>& signal);
 
 /// Double exponential smoothing of `y` (exposed for tests and the plot).
 std::vector<double> doubleExponentialSmoothing(const std::vector<double>& y, double alpha, double gamma);

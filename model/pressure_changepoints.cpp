@@ -1,5 +1,7 @@
 #include "pressure_changepoints.h"
 
+#include "huge_pages.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -216,10 +218,10 @@ ChangePoints findPlateaus(const PressureSeries& s, const ChangePointParameters& 
     const auto bins = std::size_t(s.durationS() / r.binS) + 2;
     std::vector<std::size_t> binFirst;
     std::vector<double> pn{0.0}, py{0.0}, pyy{0.0};
-    binFirst.reserve(bins + 1);
-    pn.reserve(bins + 1);
-    py.reserve(bins + 1);
-    pyy.reserve(bins + 1);
+    reserveHugePages(binFirst, bins + 1);
+    reserveHugePages(pn, bins + 1);
+    reserveHugePages(py, bins + 1);
+    reserveHugePages(pyy, bins + 1);
     long long key = -1;
     for (std::size_t i = 0; i < n; ++i) {
         const auto k = static_cast<long long>(std::floor(s.timeS[i] / r.binS));
@@ -359,23 +361,6 @@ ChangePoints findPlateaus(const PressureSeries& s, const ChangePointParameters& 
     for (const Stay& stay : stays)
         r.plateaus.push_back(stay.refined);
 
-    // The fitted signal: levels joined by ramps.
-    r.fittedHpa.assign(n, stays.empty() ? y0 : stays.front().mean());
-    for (std::size_t k = 0; k < stays.size(); ++k) {
-        const PlateauSpan& span = stays[k].refined;
-        const double level = stays[k].mean();
-        const std::size_t until = k + 1 < stays.size() ? stays[k + 1].refined.first : n;
-        for (std::size_t i = span.first; i < until; ++i) {
-            if (k + 1 < stays.size() && s.timeS[i] > span.endS) {
-                const double next = stays[k + 1].mean();
-                const double t2 = stays[k + 1].refined.startS;
-                const double u = t2 > span.endS ? (s.timeS[i] - span.endS) / (t2 - span.endS) : 1.0;
-                r.fittedHpa[i] = level + (next - level) * std::min(1.0, u);
-            } else {
-                r.fittedHpa[i] = level;
-            }
-        }
-    }
     return r;
 }
 

@@ -33,7 +33,6 @@ struct ChangePoints {
     double binS = 0;                   ///< the bin length used
     std::size_t pieces = 0;            ///< piecewise-constant pieces found before classification
     std::vector<PlateauSpan> plateaus; ///< in time order; neighbours are at different levels
-    std::vector<double> fittedHpa;     ///< per sample: the stays' levels joined by linear ramps
     int shortStays = 0;                ///< flat stretches shorter than minPlateauS folded into transitions
 };
 

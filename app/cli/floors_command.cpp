@@ -111,13 +111,13 @@ int runFloors(const QStringList& args) {
     auto log = readPressureLogFor(kCommand, path, exitCode);
     if (!log)
         return exitCode;
-    PressureSeries series = log->series;
+    const PressureSeries* series = &log->series; // a week at 10 Hz is 100 MB: not copied
     std::optional<DriftCorrection> drift;
     if (parser.isSet(reference)) {
         auto ref = readPressureLogFor(kCommand, parser.value(reference), exitCode);
         if (!ref)
             return exitCode;
-        auto corrected = correctDrift(series, ref->series);
+        auto corrected = correctDrift(*series, ref->series);
         if (!corrected) {
             Error e = corrected.error();
             e.file = parser.value(reference);
@@ -127,10 +127,10 @@ int runFloors(const QStringList& args) {
         for (const QString& note : corrected.value().notes)
             err() << "waymark floors: reference: " << note << '\n';
         drift = std::move(corrected).value();
-        series = drift->corrected;
+        series = &drift->corrected;
     }
 
-    auto segmented = segmentPressure(series, params);
+    auto segmented = segmentPressure(*series, params);
     if (!segmented) {
         Error e = segmented.error();
         e.file = path;
@@ -159,8 +159,8 @@ int runFloors(const QStringList& args) {
                                       {QStringLiteral("spans"), spans}});
         }
         QJsonObject o{{QStringLiteral("file"), QFileInfo(path).absoluteFilePath()},
-                      {QStringLiteral("samples"), qint64(series.size())},
-                      {QStringLiteral("duration_s"), series.durationS()},
+                      {QStringLiteral("samples"), qint64(series->size())},
+                      {QStringLiteral("duration_s"), series->durationS()},
                       {QStringLiteral("method"), toString(s.parameters.method)},
                       {QStringLiteral("parameters"),
                        QJsonObject{{QStringLiteral("alpha"), s.alpha},
@@ -187,8 +187,8 @@ int runFloors(const QStringList& args) {
     }
 
     out() << "log:         " << QFileInfo(path).absoluteFilePath() << '\n'
-          << "samples:     " << series.size() << " over "
-          << QString::number(series.durationS() / 60.0, 'f', 1) << " min (time “" << log->timeColumn << "”, "
+          << "samples:     " << series->size() << " over "
+          << QString::number(series->durationS() / 60.0, 'f', 1) << " min (time “" << log->timeColumn << "”, "
           << log->timeFormat << "; pressure “" << log->pressureColumn << "”, " << log->pressureUnit << ")\n";
     if (drift)
         out() << "reference:   " << QFileInfo(parser.value(reference)).absoluteFilePath() << " (baseline "

@@ -146,7 +146,7 @@ int runPressureMap(const QStringList& args) {
     auto log = readPressureLogFor(kCommand, parser.value(logOption), exitCode);
     if (!log)
         return exitCode;
-    PressureSeries series = log->series;
+    PressureSeries series = std::move(log->series); // a week at 10 Hz is 100 MB: moved, not copied
     if (parser.isSet(reference)) {
         auto ref = readPressureLogFor(kCommand, parser.value(reference), exitCode);
         if (!ref)
@@ -158,7 +158,7 @@ int runPressureMap(const QStringList& args) {
             printError(kCommand, e);
             return Failed;
         }
-        series = corrected.value().corrected;
+        series = std::move(corrected.value().corrected);
     }
     auto segmented = segmentPressure(series);
     if (!segmented) {

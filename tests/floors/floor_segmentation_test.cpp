@@ -410,3 +410,33 @@ TEST(FloorSegmentation, ParametersAreOverridableAndChecked) {
     EXPECT_FALSE(segmentPressure(run.log, p));
     EXPECT_FALSE(segmentPressure(PressureSeries{{0, 1}, {1000, 1000}, {}, {}}));
 }
+
+TEST(FloorSegmentation, TheChangePointSignalFollowsTheTruePressureThroughStaysAndRides) {
+    // The plot's signal for change points is built from the segments: at the middle of each simulated
+    // stay it is the stay's true pressure (no noise, no wander), in the middle of each ride between the
+    // two floors' levels.
+    sim::PressureSimOptions o;
+    o.seed = 11;
+    const sim::SimulatedRun run = sim::simulateSteinmanHall(o);
+    auto s = segmentPressure(run.log);
+    ASSERT_TRUE(s);
+    EXPECT_TRUE(s.value().smoothedHpa.empty()); // nothing kept per sample
+    const std::vector<double> signal = segmentationSignal(run.log, s.value());
+    ASSERT_EQ(signal.size(), run.log.size());
+    auto at = [&](double t) {
+        const auto i =
+            std::lower_bound(run.log.timeS.begin(), run.log.timeS.end(), t) - run.log.timeS.begin();
+        return signal[std::size_t(i)];
+    };
+    for (std::size_t k = 0; k < run.stays.size(); ++k)
+        EXPECT_NEAR(at((run.stays[k].first + run.stays[k].second) / 2), run.stayPressureHpa[k], 0.03)
+            << "stay " << k;
+    for (std::size_t k = 0; k < run.rides.size(); ++k) {
+        const double mid = at((run.rides[k].first + run.rides[k].second) / 2);
+        EXPECT_GT(mid, std::min(run.stayPressureHpa[k], run.stayPressureHpa[k + 1])) << "ride " << k;
+        EXPECT_LT(mid, std::max(run.stayPressureHpa[k], run.stayPressureHpa[k + 1])) << "ride " << k;
+    }
+    const std::vector<double> changes = signalChanges(signal);
+    EXPECT_EQ(changes.front(), 0.0);
+    EXPECT_NEAR(changes[100], std::abs(signal[100] - signal[99]), 1e-12);
+}

@@ -343,3 +343,49 @@ TEST(CsvFields, NumbersParseExactlyAsStrtodDoes) {
     EXPECT_EQ(csv::parseNumber("1013,25", true, v), csv::NumberParse::Ok);
     EXPECT_EQ(v, 1013.25);
 }
+
+TEST(CsvFields, SplittingEightBytesAtATimeGivesWhatACharacterByCharacterSplitGives) {
+    // The oracle: the definition done the slow way — lines end at '\n', fields at delimiters outside
+    // quotes, each trimmed of blanks, '\r' and one pair of quotes. Random lines of every length around
+    // the eight-byte words, with quotes, carriage returns and the three delimiters.
+    auto slow = [](std::string_view line, char delimiter) {
+        std::vector<std::string_view> fields;
+        std::size_t start = 0;
+        bool quoted = false;
+        for (std::size_t i = 0; i < line.size(); ++i) {
+            if (line[i] == '"')
+                quoted = !quoted;
+            else if (line[i] == delimiter && !quoted) {
+                fields.push_back(csv::trim(line.substr(start, i - start)));
+                start = i + 1;
+            }
+        }
+        fields.push_back(csv::trim(line.substr(start)));
+        return fields;
+    };
+    std::mt19937 rng(3);
+    const std::string alphabet = "0123456789.,;\t \"\r-eE+xyz";
+    for (char delimiter : {',', ';', '\t'}) {
+        std::string text;
+        for (int line = 0; line < 400; ++line) {
+            const int length = int(rng() % 41);
+            for (int k = 0; k < length; ++k)
+                text += alphabet[rng() % alphabet.size()];
+            text += '\n';
+        }
+        text += "1,2;3\t4 \"5"; // no newline at the end
+        std::size_t pos = 0, slowPos = 0;
+        std::vector<std::string_view> fields;
+        std::string_view line;
+        while (pos < text.size()) {
+            const std::size_t next = csv::splitNextLine(text, pos, delimiter, fields, line);
+            const std::size_t end = std::min(text.find('\n', slowPos), text.size());
+            const std::string_view expected(text.data() + slowPos, end - slowPos);
+            ASSERT_EQ(line, expected);
+            ASSERT_EQ(fields, slow(expected, delimiter)) << "line “" << std::string(expected) << "”";
+            slowPos = end == text.size() ? end : end + 1;
+            ASSERT_EQ(next, slowPos);
+            pos = next;
+        }
+    }
+}

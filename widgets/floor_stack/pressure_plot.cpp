@@ -150,9 +150,11 @@ void PressurePlot::setData(const PressureSeries& series, const Segmentation& s) 
     attach(m_pressure,
            line(tr("raw"), reduced(series.timeS, series.pressureHpa, 1.0), QPen(QColor(150, 150, 150), 1)), x,
            y);
-    if (s.smoothedHpa.size() == series.size())
+    const std::vector<double> signal = segmentationSignal(series, s);
+    if (signal.size() == series.size())
         attach(m_pressure,
-               line(tr("smoothed"), reduced(series.timeS, s.smoothedHpa, 1.0), QPen(QColor(20, 20, 20), 1.5)),
+               line(s.smoothedHpa.empty() ? tr("fitted") : tr("smoothed"), reduced(series.timeS, signal, 1.0),
+                    QPen(QColor(20, 20, 20), 1.5)),
                x, y);
     for (const DetectedFloor& f : s.floors) {
         const QColor color = kFloorColors[std::size_t(f.order) % std::size(kFloorColors)];
@@ -175,17 +177,17 @@ void PressurePlot::setData(const PressureSeries& series, const Segmentation& s) 
     auto* dy = new QValueAxis;
     dy->setTitleText(tr("Pa per sample"));
     dy->setTickCount(4);
+    const std::vector<double> delta = signalChanges(signal);
     double top = s.threshold * 100 * 3;
-    for (double d : s.deltaHpa)
+    for (double d : delta)
         top = std::max(top, d * 100);
     dy->setRange(0, top * 1.05);
     m_delta->addAxis(dx, Qt::AlignBottom);
     m_delta->addAxis(dy, Qt::AlignLeft);
     shadeTransitions(m_delta, s, 0, top * 1.05, dx, dy);
-    if (s.deltaHpa.size() == series.size())
-        attach(m_delta,
-               line(tr("ΔP"), reduced(series.timeS, s.deltaHpa, 100.0), QPen(QColor(31, 119, 180), 1)), dx,
-               dy);
+    if (delta.size() == series.size())
+        attach(m_delta, line(tr("ΔP"), reduced(series.timeS, delta, 100.0), QPen(QColor(31, 119, 180), 1)),
+               dx, dy);
     QPen dashed(QColor(214, 39, 40), 1.5, Qt::DashLine);
     attach(m_delta,
            line(tr("threshold (%1, k = %2)").arg(toString(s.parameters.method)).arg(s.k),
