@@ -18,6 +18,11 @@ add_executable(waymark_floor_segmentation_bench floor_segmentation_bench.cpp)
 target_link_libraries(waymark_floor_segmentation_bench PRIVATE waymark_sim waymark_io benchmark::benchmark)
 waymark_defaults(waymark_floor_segmentation_bench)
 
+# Issue #12: the pressure map of a 4000² map from a one-hour 10 Hz log.
+add_executable(waymark_pressure_map_bench pressure_map_bench.cpp)
+target_link_libraries(waymark_pressure_map_bench PRIVATE waymark_io benchmark::benchmark)
+waymark_defaults(waymark_pressure_map_bench)
+
 add_executable(waymark_floor_stack_bench floor_stack_bench.cpp)
 target_link_libraries(waymark_floor_stack_bench PRIVATE waymark_floor_stack Qt6::Test benchmark::benchmark)
 waymark_defaults(waymark_floor_stack_bench)
