@@ -1,23 +1,50 @@
 #include "bounded_file.h"
 
-#include <QFile>
 #include <QFileInfo>
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace waymark {
 
-Result<QByteArray> readBoundedFile(const QString& path, qint64 maxBytes, const QString& what) {
+Status openRegularFile(QFile& file, const QString& path, const QString& what) {
     const QFileInfo info(path);
     if (!info.exists())
         return Error::io(path, QStringLiteral("does not exist"));
-    if (!info.isFile())
+    // O_NONBLOCK: a FIFO opens at once instead of waiting for a writer; the descriptor is then checked.
+    const int fd = ::open(QFile::encodeName(path).constData(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0)
+        return Error::io(path,
+                         QStringLiteral("cannot open: %1").arg(QString::fromLocal8Bit(std::strerror(errno))));
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        ::close(fd);
         return Error::io(path, QStringLiteral("is not a regular file; expected %1").arg(what));
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
+    }
+    const int flags = ::fcntl(fd, F_GETFL);
+    if (flags >= 0)
+        ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
+    if (!file.open(fd, QIODevice::ReadOnly, QFileDevice::AutoCloseHandle)) {
+        ::close(fd);
         return Error::io(path, QStringLiteral("cannot open: %1").arg(file.errorString()));
+    }
+    return std::nullopt;
+}
+
+Result<QByteArray> readBoundedFile(const QString& path, qint64 maxBytes, const QString& what) {
+    QFile file;
+    if (Status s = openRegularFile(file, path, what))
+        return *s;
     QByteArray data = file.read(maxBytes + 1);
-    if (data.size() > maxBytes)
-        return Error{
-            path, {}, QStringLiteral("is larger than %1 KiB; not %2").arg(maxBytes / 1024).arg(what), {}};
+    if (data.size() > maxBytes) {
+        const QString limit = maxBytes % (qint64(1) << 20) == 0
+                                  ? QStringLiteral("%1 MiB").arg(maxBytes >> 20)
+                                  : QStringLiteral("%1 KiB").arg(maxBytes / 1024);
+        return Error{path, {}, QStringLiteral("is larger than %1; not %2").arg(limit, what), {}};
+    }
     if (file.error() != QFile::NoError)
         return Error::io(path, QStringLiteral("cannot read: %1").arg(file.errorString()));
     return data;

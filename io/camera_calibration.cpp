@@ -23,17 +23,12 @@ Result<YAML::Node> loadYaml(const QString& path, const QString& what) {
     // need, so it becomes a comment (the line numbers stay as they are).
     if (source.rfind("%YAML:", 0) == 0)
         source[0] = '#';
-    try {
-        YAML::Node doc = YAML::Load(source);
-        if (!doc.IsMap())
-            return Error{path, {}, QStringLiteral("expected a YAML mapping; this is not %1").arg(what), {}};
-        return doc;
-    } catch (const YAML::Exception& e) {
-        return Error{path,
-                     QStringLiteral("line %1").arg(e.mark.line + 1),
-                     QStringLiteral("not valid YAML: %1").arg(QString::fromStdString(e.msg)),
-                     {}};
-    }
+    auto doc = parseYamlDocument(source, path);
+    if (!doc)
+        return doc.error();
+    if (!doc.value().IsMap())
+        return Error{path, {}, QStringLiteral("expected a YAML mapping; this is not %1").arg(what), {}};
+    return doc;
 }
 
 /// The numbers of a matrix field in either form ({rows, cols, data} with or without an

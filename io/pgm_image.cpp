@@ -1,5 +1,7 @@
 #include "pgm_image.h"
 
+#include "bounded_file.h"
+
 #include <QFile>
 #include <QSaveFile>
 
@@ -198,9 +200,10 @@ private:
 } // namespace
 
 Status readPgm(const QString& path, PgmRowSink& sink) {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return Error::io(path, QStringLiteral("cannot open: %1").arg(file.errorString()));
+    QFile file;
+    // A regular file: its size is what the header's promise is checked against.
+    if (Status s = openRegularFile(file, path, QStringLiteral("a PGM image")))
+        return s;
     const qint64 fileSize = file.size();
     ByteReader in(file);
 
@@ -214,6 +217,14 @@ Status readPgm(const QString& path, PgmRowSink& sink) {
                             .arg(QChar(kind < 0 ? '?' : kind)));
     PgmInfo info;
     info.ascii = kind == '2';
+    // Netpbm: white space after the magic number (libnetpbm also takes a comment there). "P55 ..." is
+    // not a 5-pixel-wide P5.
+    const int afterMagic = in.peek();
+    if (afterMagic != ' ' && afterMagic != '\t' && afterMagic != '\n' && afterMagic != '\r' &&
+        afterMagic != '\v' && afterMagic != '\f' && afterMagic != '#')
+        return pgmError(
+            path, QStringLiteral("byte 2"),
+            QStringLiteral("header: expected white space after the magic number P%1").arg(QChar(kind)));
 
     const char* names[] = {"width", "height", "maximum grey value"};
     qint64 values[3] = {};

@@ -1,5 +1,7 @@
 #include "pressure_log.h"
 
+#include "bounded_file.h"
+
 #include "csv_fields.h"
 
 #include "model/huge_pages.h"
@@ -22,6 +24,9 @@ namespace {
 using namespace csv;
 
 constexpr int kMaxNotes = 20;
+// Steps back in time that are sorted rather than refused: this many, or this fraction of all steps.
+constexpr std::size_t kBackwardStepsAllowed = 3;
+constexpr double kBackwardFractionAllowed = 0.01;
 
 bool isTimeName(QString n) {
     n.remove(QLatin1String("altimeter")); // iOS SensorLog: altimeterPressure(kPa) is no time
@@ -510,7 +515,7 @@ Result<PressureLog> parsePressureLog(std::string_view text, const QString& path)
         typicalDt = dts[dts.size() / 2];
     }
     const double tolerance = std::max(1.0, 5 * typicalDt);
-    std::size_t backwards = 0;
+    std::size_t backwards = 0, firstBackwards = 0;
     for (std::size_t i = 1; i < times.size(); ++i) {
         if (times[i] >= times[i - 1])
             continue;
@@ -523,11 +528,27 @@ Result<PressureLog> parsePressureLog(std::string_view text, const QString& path)
                     .arg(back, 0, 'f', 3)
                     .arg(times[i - 1], 0, 'f', 3)
                     .arg(lines[i - 1]));
-        if (backwards++ == 0 && log.notes.size() < kMaxNotes)
-            log.notes << QStringLiteral("line %1: time goes back by %2 s; rows sorted by time")
-                             .arg(lines[i])
-                             .arg(back, 0, 'f', 3);
+        if (backwards++ == 0) {
+            firstBackwards = i;
+            if (log.notes.size() < kMaxNotes)
+                log.notes << QStringLiteral("line %1: time goes back by %2 s; rows sorted by time")
+                                 .arg(lines[i])
+                                 .arg(back, 0, 'f', 3);
+        }
     }
+    // A few rows out of order (two clocks merged, a buffered write) are sorted; when many steps go back
+    // the rows are not a time series at all (shuffled, several logs interleaved), and the typical step the
+    // tolerance above comes from means nothing either.
+    const std::size_t backwardsAllowed =
+        std::max(kBackwardStepsAllowed, std::size_t(kBackwardFractionAllowed * double(times.size() - 1)));
+    if (backwards > backwardsAllowed)
+        return fileError(path, QStringLiteral("line %1").arg(lines[firstBackwards]),
+                         QStringLiteral("time goes back on %1 of %2 rows (more than %3 % of them): not a "
+                                        "log in time order (shuffled, or several logs interleaved?); sort "
+                                        "it by time, or split it, and read it again")
+                             .arg(backwards)
+                             .arg(times.size())
+                             .arg(kBackwardFractionAllowed * 100, 0, 'f', 0));
     PressureSeries& s = log.series;
     if (backwards > 0) {
         std::vector<std::size_t> order(times.size());
@@ -575,16 +596,17 @@ Result<PressureLog> parsePressureLog(std::string_view text, const QString& path)
 }
 
 Result<PressureLog> readPressureLog(const QString& path) {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return Error::io(path, QStringLiteral("cannot open: %1").arg(file.errorString()));
+    QFile file;
+    // A regular file, so that its size bounds what is mapped or read.
+    if (Status s = openRegularFile(file, path, QStringLiteral("a pressure log")))
+        return *s;
     if (file.size() == 0)
         return Error{path, {}, QStringLiteral("empty file: expected a header line and samples"), {}};
     // Mapped, not read: a week of 10 Hz samples is a few hundred MB.
     if (const uchar* data = file.map(0, file.size()))
         return parsePressureLog(
             std::string_view(reinterpret_cast<const char*>(data), std::size_t(file.size())), path);
-    const QByteArray bytes = file.readAll();
+    const QByteArray bytes = file.read(file.size());
     return parsePressureLog(std::string_view(bytes.constData(), std::size_t(bytes.size())), path);
 }
 

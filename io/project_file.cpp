@@ -1,5 +1,7 @@
 #include "project_file.h"
 
+#include "bounded_file.h"
+
 #include "doorplate_template_json.h"
 #include "json_fields.h"
 #include "pressure_reference_json.h"
@@ -323,15 +325,10 @@ QByteArray projectToJson(const Project& project, const QString& projectPath) {
 }
 
 Result<Project> readProjectFile(const QString& path) {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return Error::io(path, QStringLiteral("cannot open: %1").arg(file.errorString()));
-    if (file.size() > kMaxProjectBytes)
-        return Error{path,
-                     {},
-                     QStringLiteral("is larger than %1 MiB; not a project file").arg(kMaxProjectBytes >> 20),
-                     {}};
-    return projectFromJson(file.readAll(), path);
+    auto bytes = readBoundedFile(path, kMaxProjectBytes, QStringLiteral("a project file"));
+    if (!bytes)
+        return bytes.error();
+    return projectFromJson(bytes.value(), path);
 }
 
 Status writeProjectFile(const QString& path, const Project& project) {

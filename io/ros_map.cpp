@@ -1,5 +1,6 @@
 #include "ros_map.h"
 
+#include "bounded_file.h"
 #include "pgm_image.h"
 
 #include <QDir>
@@ -113,8 +114,8 @@ private:
 };
 
 bool looksLikePgm(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
+    QFile f;
+    if (openRegularFile(f, path, QStringLiteral("a map image")))
         return false;
     const QByteArray magic = f.read(2);
     return magic == "P2" || magic == "P5";
@@ -124,7 +125,10 @@ bool looksLikePgm(const QString& path) {
 /// the mean of red, green and blue; in trinary an alpha channel is averaged in as a fourth channel
 /// (opaque = 1); in scale any pixel not fully opaque is unknown; raw ignores alpha.
 Result<OccupancyGrid> loadImageGrid(const QString& imagePath, const MapMetadata& metadata) {
-    QImageReader reader(imagePath);
+    QFile file;
+    if (Status s = openRegularFile(file, imagePath, QStringLiteral("a map image")))
+        return *s;
+    QImageReader reader(&file);
     reader.setAutoTransform(false);
     QImage image;
     if (!reader.read(&image))

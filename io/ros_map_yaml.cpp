@@ -1,5 +1,6 @@
 #include "ros_map_yaml.h"
 
+#include "bounded_file.h"
 #include "yaml_fields.h"
 
 #include <QFile>
@@ -39,22 +40,13 @@ std::optional<MapMode> mapModeFromString(const QString& text) {
 }
 
 Result<MapMetadata> readMapYaml(const QString& yamlPath) {
-    QFile file(yamlPath);
-    if (!file.open(QIODevice::ReadOnly))
-        return Error::io(yamlPath, QStringLiteral("cannot open: %1").arg(file.errorString()));
-    if (file.size() > (qint64(1) << 20))
-        return Error{yamlPath, {}, QStringLiteral("is larger than 1 MiB; not a map YAML"), {}};
-    const QByteArray text = file.readAll();
-
-    YAML::Node doc;
-    try {
-        doc = YAML::Load(text.toStdString());
-    } catch (const YAML::Exception& e) {
-        return Error{yamlPath,
-                     QStringLiteral("line %1").arg(e.mark.line + 1),
-                     QStringLiteral("not valid YAML: %1").arg(QString::fromStdString(e.msg)),
-                     {}};
-    }
+    const auto text = readBoundedFile(yamlPath, qint64(1) << 20, QStringLiteral("a map YAML"));
+    if (!text)
+        return text.error();
+    auto parsed = parseYamlDocument(text.value().toStdString(), yamlPath);
+    if (!parsed)
+        return parsed.error();
+    const YAML::Node doc = parsed.value();
     if (!doc.IsMap())
         return Error{yamlPath,
                      {},

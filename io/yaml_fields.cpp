@@ -2,9 +2,75 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <QSet>
+
 #include <cmath>
+#include <vector>
 
 namespace waymark {
+
+namespace {
+
+// More nodes than a 1 MiB file can spell out means aliases multiply them: not walked further.
+constexpr std::size_t kMaxNodesWalked = std::size_t(1) << 20;
+
+Error yamlError(const QString& path, const YAML::Mark& mark, const QString& message) {
+    return Error{
+        path, mark.line >= 0 ? QStringLiteral("line %1").arg(mark.line + 1) : QString(), message, {}};
+}
+
+/// The first mapping key repeated within its mapping, walking the tree without recursion.
+Status checkDuplicateKeys(const YAML::Node& root, const QString& path) {
+    std::vector<YAML::Node> pending{root};
+    std::size_t walked = 0;
+    while (!pending.empty()) {
+        const YAML::Node node = pending.back();
+        pending.pop_back();
+        if (++walked > kMaxNodesWalked)
+            return yamlError(path, node.Mark(),
+                             QStringLiteral("more than %1 YAML nodes (aliases repeated over and over?)")
+                                 .arg(kMaxNodesWalked));
+        if (node.IsMap()) {
+            QSet<QString> keys;
+            for (const auto& pair : node) {
+                if (pair.first.IsScalar()) {
+                    const QString key = QString::fromStdString(pair.first.Scalar());
+                    if (keys.contains(key))
+                        return yamlError(
+                            path, pair.first.Mark(),
+                            QStringLiteral("the key '%1' appears twice in one mapping").arg(key));
+                    keys.insert(key);
+                }
+                pending.push_back(pair.second);
+            }
+        } else if (node.IsSequence()) {
+            for (const auto& item : node)
+                pending.push_back(item);
+        }
+    }
+    return std::nullopt;
+}
+
+} // namespace
+
+Result<YAML::Node> parseYamlDocument(const std::string& source, const QString& path) {
+    std::vector<YAML::Node> documents;
+    try {
+        documents = YAML::LoadAll(source);
+    } catch (const YAML::Exception& e) {
+        return yamlError(path, e.mark,
+                         QStringLiteral("not valid YAML: %1").arg(QString::fromStdString(e.msg)));
+    }
+    if (documents.size() > 1)
+        return yamlError(path, documents[1].Mark(),
+                         QStringLiteral("holds %1 YAML documents (separated by '---'); expected one")
+                             .arg(documents.size()));
+    if (documents.empty())
+        return YAML::Node();
+    if (Status s = checkDuplicateKeys(documents.front(), path))
+        return *s;
+    return documents.front();
+}
 
 QString yamlFieldLocation(const char* field, const YAML::Node& node) {
     QString location = QStringLiteral("field '%1'").arg(QLatin1String(field));

@@ -57,7 +57,8 @@ waymark_test(waymark_model_tests
 waymark_test(waymark_io_tests
     SOURCES io/pgm_image_test.cpp io/ros_map_test.cpp io/nav2_semantics_test.cpp io/ros_map_yaml_test.cpp
             io/real_maps_test.cpp
-            io/project_file_test.cpp io/map_image_renderer_test.cpp
+            io/project_file_test.cpp io/map_image_renderer_test.cpp io/device_files_test.cpp
+            io/yaml_document_test.cpp
     LIBS waymark_io opencv_core opencv_imgcodecs)
 
 waymark_test(waymark_live_tests

@@ -8,9 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <numeric>
 #include <random>
 #include <string>
 
@@ -161,6 +163,40 @@ TEST(PressureLog, RefusesALargeStepBackInTime) {
     ASSERT_FALSE(log);
     EXPECT_EQ(log.error().location, QStringLiteral("line 5"));
     EXPECT_TRUE(log.error().message.contains(QStringLiteral("goes back by 97")));
+}
+
+TEST(PressureLog, RefusesAShuffledLog) {
+    // 1 Hz for 10 minutes, rows shuffled: every step back is within the range of the times, but half of
+    // the steps go back.
+    std::vector<int> rows(600);
+    std::iota(rows.begin(), rows.end(), 0);
+    std::shuffle(rows.begin(), rows.end(), std::mt19937(7));
+    std::string text = "time,pressure\n";
+    for (const int t : rows)
+        text += std::to_string(t) + ",1013." + std::to_string(t % 10) + "\n";
+    auto log = parsePressureLog(text, QStringLiteral("log.csv"));
+    ASSERT_FALSE(log);
+    EXPECT_TRUE(log.error().message.contains(QStringLiteral("not a log in time order")))
+        << log.error().toString().toStdString();
+    // The line of the first step back.
+    std::size_t first = 1;
+    while (rows[first] > rows[first - 1])
+        ++first;
+    EXPECT_EQ(log.error().location, QStringLiteral("line %1").arg(first + 2));
+}
+
+TEST(PressureLog, SortsAFewStepsBackInALongLog) {
+    // Three swapped pairs in 1,000 rows: sorted, as one swap is in a short log.
+    std::vector<int> rows(1000);
+    std::iota(rows.begin(), rows.end(), 0);
+    for (const int i : {100, 400, 800})
+        std::swap(rows[std::size_t(i)], rows[std::size_t(i + 1)]);
+    std::string text = "time,pressure\n";
+    for (const int t : rows)
+        text += std::to_string(t) + ",1013\n";
+    auto log = parsePressureLog(text, QStringLiteral("log.csv"));
+    ASSERT_TRUE(log) << log.error().toString().toStdString();
+    EXPECT_TRUE(std::is_sorted(log.value().series.timeS.begin(), log.value().series.timeS.end()));
 }
 
 TEST(PressureLog, NamesWhatIsMissingInTheHeader) {

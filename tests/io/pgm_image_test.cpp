@@ -73,6 +73,18 @@ TEST_F(PgmTest, HeaderThatLiesAboutItsSize) {
     EXPECT_NE(errorFor("P5\n9999999999 2\n255\n").find("too large"), std::string::npos);
 }
 
+TEST_F(PgmTest, TheMagicNumberIsFollowedByWhiteSpace) {
+    // "P55 1 65535": not a 5-pixel-wide 16-bit P5 (netpbm needs white space after the magic number).
+    const std::string e = errorFor(QByteArray("P55 1\n65535\n") + QByteArray(10, 'x'));
+    EXPECT_NE(e.find("white space after the magic number P5"), std::string::npos) << e;
+    EXPECT_NE(errorFor("P22 1\n9\n1 2\n").find("white space after the magic number P2"), std::string::npos);
+    // A comment right after the magic number, as libnetpbm reads it.
+    writeFile(path("c.pgm"), QByteArray("P5# made by hand\n2 1\n255\n") + QByteArray(2, '\x07'));
+    auto img = readPgmImage(path("c.pgm"));
+    ASSERT_TRUE(img) << img.error().toString().toStdString();
+    EXPECT_EQ(img.value().at(1, 0), 7);
+}
+
 TEST_F(PgmTest, BadHeaders) {
     EXPECT_NE(errorFor("").find("not a PGM"), std::string::npos);
     EXPECT_NE(errorFor("GIF89a").find("not a PGM"), std::string::npos);
