@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <mutex>
+#include <optional>
 
 namespace waymark {
 
@@ -84,21 +85,27 @@ void MqttClient::run() {
     const QByteArray host = m_settings.host.toUtf8();
     int backoffMs = m_settings.reconnectMinS * 1000;
     bool everConnected = false;
+    // When the last connection was lost (steady clock); unset before the first connection.
+    std::optional<std::chrono::steady_clock::time_point> lostAt;
     auto pause = [this](int ms) {
         for (int waited = 0; m_running && !m_stopping && waited < ms; waited += 50)
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+            std::this_thread::sleep_for(std::chrono::milliseconds(std::min(50, ms - waited)));
     };
     while (m_running && !m_stopping) {
         const int rc = everConnected ? mosquitto_reconnect(m_mosq)
                                      : mosquitto_connect(m_mosq, host.constData(), m_settings.port,
                                                          m_settings.keepAliveS);
         if (rc != MOSQ_ERR_SUCCESS) {
+            const bool fast = lostAt && std::chrono::steady_clock::now() - *lostAt <
+                                            std::chrono::seconds(m_settings.reconnectFastForS);
+            const int waitMs = fast ? m_settings.reconnectFastMs : backoffMs;
             m_status.setState(LinkStatus::State::Reconnecting,
                               QStringLiteral("%1: %2, retrying in %3 s")
                                   .arg(endpoint(m_settings), QString::fromUtf8(mosquitto_strerror(rc)))
-                                  .arg(backoffMs / 1000.0));
-            pause(backoffMs);
-            backoffMs = std::min(backoffMs * 2, m_settings.reconnectMaxS * 1000);
+                                  .arg(waitMs / 1000.0));
+            pause(waitMs);
+            if (!fast)
+                backoffMs = std::min(backoffMs * 2, m_settings.reconnectMaxS * 1000);
             continue;
         }
         everConnected = true;
@@ -107,14 +114,16 @@ void MqttClient::run() {
         int loop = MOSQ_ERR_SUCCESS;
         while (m_running && loop == MOSQ_ERR_SUCCESS)
             loop = mosquitto_loop(m_mosq, 100, 1);
-        if (m_connected)
+        // The disconnect callback has cleared m_connected by now: whether the broker had accepted us is
+        // what the connect callback noted.
+        if (m_accepted.exchange(false)) {
             backoffMs = m_settings.reconnectMinS * 1000; // it had worked: start the back-off again
-        m_connected = false;
-        if (m_running && !m_stopping) {
-            m_status.setState(LinkStatus::State::Reconnecting,
-                              QStringLiteral("%1: connection lost").arg(endpoint(m_settings)));
-            pause(backoffMs);
+            lostAt = std::chrono::steady_clock::now();
         }
+        m_connected = false;
+        if (m_running && !m_stopping)
+            m_status.setState(LinkStatus::State::Reconnecting,
+                              QStringLiteral("%1: connection lost, reconnecting").arg(endpoint(m_settings)));
     }
     m_finished = true;
 }
@@ -202,6 +211,7 @@ void MqttClient::onConnect(mosquitto* mosq, void* self, int rc) {
         return;
     }
     client->m_connected = true;
+    client->m_accepted = true;
     {
         std::lock_guard lock(client->m_mutex);
         for (const auto& [filter, qos] : client->m_subscriptions)

@@ -31,6 +31,12 @@ struct MqttSettings {
     /// A persistent session: messages published for our subscriptions while we were away (QoS 1) are
     /// delivered when we are back.
     bool persistentSession = true;
+    /// After a lost connection: one retry at once, then one every reconnectFastMs for reconnectFastForS
+    /// (a broker restarting is back within a few seconds, and what robots send meanwhile is lost), then
+    /// back-off from reconnectMinS doubling to reconnectMaxS. A broker not there at the start gets the
+    /// back-off at once.
+    int reconnectFastMs = 250;
+    int reconnectFastForS = 5;
     int reconnectMinS = 1;
     int reconnectMaxS = 30;
     /// QoS 1 messages sent before their acknowledgement; 0 is unlimited (a publisher that must not let
@@ -94,6 +100,7 @@ private:
     std::unordered_set<int> m_doneEarly;
     std::deque<int> m_doneEarlyOrder;
     std::atomic<bool> m_connected{false};
+    std::atomic<bool> m_accepted{false}; ///< the broker accepted the connection being served
     std::atomic<bool> m_running{false};
     std::atomic<bool> m_stopping{false};
     std::atomic<bool> m_finished{false};

@@ -128,3 +128,35 @@ TEST(Mqtt, ABrokerThatIsNotThereIsReportedAndRetriedWithBackOff) {
     ASSERT_TRUE(broker.start());
     EXPECT_TRUE(waitFor([&] { return status->state() == LinkStatus::State::Connected; }, 20000));
 }
+
+TEST(Mqtt, AfterABrokerRestartTheMonitorIsBackBeforeTheRobotsAre) {
+    // Issue 15, fault 7: the broker is down for 2.5 s, then a robot publishes 1 s after it is back. The
+    // monitor's settings (no persistent session: nothing is queued for it while it is away) and the
+    // default reconnect timing: a monitor that waits out a back-off misses that state.
+    MosquittoBroker broker(false);
+    ASSERT_TRUE(broker.start());
+    FleetModel fleet;
+    LiveLink link(fleet);
+    MqttSettings settings;
+    settings.host = QStringLiteral("127.0.0.1");
+    settings.port = broker.port();
+    settings.clientId = QStringLiteral("waymark-test-restart");
+    settings.persistentSession = false;
+    ASSERT_FALSE(link.connectMqtt(settings));
+    LinkStatus* status = link.statuses().front();
+    ASSERT_TRUE(waitFor([&] { return status->state() == LinkStatus::State::Connected; }));
+
+    broker.kill();
+    ASSERT_TRUE(waitFor([&] { return status->state() == LinkStatus::State::Reconnecting; }));
+    QTest::qWait(2500);
+    ASSERT_TRUE(broker.start());
+    QTest::qWait(1000);
+    ASSERT_TRUE(
+        broker.publish(QStringLiteral("uagv/v2/acme/r7/state"), stateJson(QStringLiteral("r7"), 1, 7.0)));
+    EXPECT_TRUE(waitFor(
+        [&] {
+            return fleet.robot({QStringLiteral("acme"), QStringLiteral("r7")}).has_value();
+        },
+        3000))
+        << toString(status->state()).toStdString() << ": " << status->detail().toStdString();
+}
