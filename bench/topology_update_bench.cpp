@@ -18,7 +18,7 @@ namespace {
 
 constexpr int kNodes = 50;
 
-Project warehouseProject(std::vector<Pose2D>& spareSpots) {
+Project warehouseProject(std::vector<Pose2D>& spareSpots, int nodes = kNodes) {
     Project p;
     auto loaded = loadRosMap(QStringLiteral(WAYMARK_TEST_DATA_DIR "/maps/nav2/warehouse.yaml"));
     if (!loaded)
@@ -32,14 +32,14 @@ Project warehouseProject(std::vector<Pose2D>& spareSpots) {
     std::mt19937 rng(50);
     std::uniform_int_distribution<int> col(0, map.grid->width() - 1), row(0, map.grid->height() - 1);
     std::vector<Pose2D> spots;
-    while (spots.size() < kNodes + 2) {
+    while (spots.size() < std::size_t(nodes) + 2) {
         const int c = col(rng), r = row(rng);
         if (mask.at(c, r) == TraversabilityMask::Free) {
             const Point2D at = map.grid->cellCenter(c, r);
             spots.push_back({at.x, at.y, 0.0});
         }
     }
-    for (int k = 0; k < kNodes; ++k) {
+    for (int k = 0; k < nodes; ++k) {
         Poi poi;
         poi.id = QStringLiteral("poi-%1").arg(k + 1);
         poi.name = QStringLiteral("Bay %1").arg(k + 1);
@@ -47,7 +47,7 @@ Project warehouseProject(std::vector<Pose2D>& spareSpots) {
         poi.pose = spots[std::size_t(k)];
         p.pois.push_back(poi);
     }
-    spareSpots.assign(spots.begin() + kNodes, spots.end());
+    spareSpots.assign(spots.begin() + nodes, spots.end());
     p.maps.push_back(std::move(map));
     return p;
 }
@@ -87,8 +87,32 @@ void BM_FullBuild_50Nodes_Warehouse(benchmark::State& state) {
     }
 }
 
+// Issue 15, fault 6: what `validate` asks of the topology (its problems) with many POIs on one map, by
+// grid paths between every pair (the editor's topology) and by free regions (what validate now uses).
+void BM_ValidateProblems_Warehouse(benchmark::State& state) {
+    std::vector<Pose2D> spots;
+    const Project project = warehouseProject(spots, int(state.range(0)));
+    const auto mode = state.range(1) ? TopologyBuilder::LocalPaths::ReachabilityOnly
+                                     : TopologyBuilder::LocalPaths::Searched;
+    for (auto _ : state) {
+        TopologyBuilder builder(TraversalRules{}, mode);
+        benchmark::DoNotOptimize(builder.build(project).problems.size());
+        state.counters["searches"] = builder.lastStats().searches;
+    }
+    state.SetLabel(state.range(1) ? "free regions" : "pair paths");
+}
+
 } // namespace
 
+BENCHMARK(BM_ValidateProblems_Warehouse)
+    ->ArgNames({"pois", "regions"})
+    ->Args({500, 0})
+    ->Args({1000, 0})
+    ->Args({1000, 1})
+    ->Args({5000, 1})
+    ->Args({20000, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK(BM_MoveOnePoi_50Nodes_Warehouse)->Unit(benchmark::kMillisecond)->MinTime(3);
 BENCHMARK(BM_FullBuild_50Nodes_Warehouse)->Unit(benchmark::kMillisecond);
 

@@ -19,6 +19,7 @@ add_library(waymark_model STATIC
     pressure_map.cpp
     edge_cost_schedule.cpp
     geometry.cpp
+    free_regions.cpp
     grid_planner.cpp
     live_topology.cpp
     map_alignment.cpp

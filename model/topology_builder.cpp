@@ -1,5 +1,7 @@
 #include "topology_builder.h"
 
+#include "free_regions.h"
+
 #include <QStringList>
 
 #include <algorithm>
@@ -158,8 +160,9 @@ struct TopologyBuilder::MapCache {
     std::vector<std::vector<int>> components; ///< of the nodes a robot can stand on, the largest first
 };
 
-TopologyBuilder::TopologyBuilder(TraversalRules rules)
-    : m_rules(rules) {}
+TopologyBuilder::TopologyBuilder(TraversalRules rules, LocalPaths localPaths)
+    : m_rules(rules)
+    , m_localPaths(localPaths) {}
 
 TopologyBuilder::~TopologyBuilder() = default;
 
@@ -212,6 +215,15 @@ void TopologyBuilder::examineMap(const Project& project, const LocalMap& map, Ma
             n.snap = snapToGrid(*cache.grid, *cache.mask, m_rules, n.position);
     }
 
+    cache.nodes = std::move(nodes);
+    if (m_localPaths == LocalPaths::Searched)
+        groupByPaths(cache);
+    else
+        groupByRegions(cache);
+}
+
+void TopologyBuilder::groupByPaths(MapCache& cache) {
+    const std::vector<MapCache::Node>& nodes = cache.nodes;
     // Keep the paths whose two ends have not moved; search the others.
     QHash<QString, MapCache::Path> kept;
     std::vector<std::vector<int>> needed(nodes.size());
@@ -231,7 +243,6 @@ void TopologyBuilder::examineMap(const Project& project, const LocalMap& map, Ma
             }
         }
     cache.paths = std::move(kept);
-    cache.nodes = std::move(nodes);
     computePaths(cache, needed);
 
     cache.edges.clear();
@@ -247,6 +258,30 @@ void TopologyBuilder::examineMap(const Project& project, const LocalMap& map, Ma
             const bool iFirst = cache.nodes[i].id < cache.nodes[j].id;
             cache.edges.push_back({iFirst ? int(i) : int(j), iFirst ? int(j) : int(i), *p.lengthM, p.points});
             groups.unite(int(i), int(j));
+        }
+    }
+    cache.components = groups.groups(standing);
+}
+
+void TopologyBuilder::groupByRegions(MapCache& cache) {
+    cache.paths.clear();
+    cache.edges.clear();
+    UnionFind groups(cache.nodes.size());
+    std::vector<int> standing;
+    if (cache.mask) {
+        FreeRegions regions(*cache.mask);
+        QHash<int, int> firstInRegion;
+        for (std::size_t i = 0; i < cache.nodes.size(); ++i) {
+            const auto& cell = cache.nodes[i].snap.cell;
+            if (!cell)
+                continue;
+            standing.push_back(int(i));
+            const int region = regions.regionOf(*cell);
+            const auto first = firstInRegion.constFind(region);
+            if (first == firstInRegion.constEnd())
+                firstInRegion.insert(region, int(i));
+            else
+                groups.unite(*first, int(i));
         }
     }
     cache.components = groups.groups(standing);
@@ -421,13 +456,16 @@ Topology TopologyBuilder::build(const Project& project, const QSet<QString>* cha
             }
             t.problems.push_back({Warning, objectKindOf(n.kind), n.id, why});
         }
-        for (std::size_t c = 1; c < cache.components.size(); ++c) {
-            const std::vector<int>& group = cache.components[c];
-            std::vector<QString> others, main;
-            for (std::size_t k = 1; k < group.size(); ++k)
-                others.push_back(describeNode(t.nodes[std::size_t(offset + group[k])]));
+        // The largest group is named in every other group's problem: worded once.
+        std::vector<QString> main;
+        if (cache.components.size() > 1)
             for (const int m : cache.components[0])
                 main.push_back(describeNode(t.nodes[std::size_t(offset + m)]));
+        for (std::size_t c = 1; c < cache.components.size(); ++c) {
+            const std::vector<int>& group = cache.components[c];
+            std::vector<QString> others;
+            for (std::size_t k = 1; k < group.size(); ++k)
+                others.push_back(describeNode(t.nodes[std::size_t(offset + group[k])]));
             const MapCache::Node& first = cache.nodes[std::size_t(group[0])];
             t.problems.push_back(
                 {Warning, objectKindOf(first.kind), first.id,

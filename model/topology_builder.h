@@ -28,7 +28,12 @@ public:
         std::size_t cellsExpanded = 0;
     };
 
-    explicit TopologyBuilder(TraversalRules rules = {});
+    /// What a build computes on each map: the grid path of every pair of nodes (the local edges routes
+    /// run on; quadratic in the nodes of a map), or only which nodes a path joins (`validate`: the same
+    /// problems, no local edges; one labelling of the map's free regions, linear in its cells and nodes).
+    enum class LocalPaths { Searched, ReachabilityOnly };
+
+    explicit TopologyBuilder(TraversalRules rules = {}, LocalPaths localPaths = LocalPaths::Searched);
     ~TopologyBuilder();
 
     const TraversalRules& rules() const { return m_rules; }
@@ -51,8 +56,11 @@ private:
 
     void examineMap(const Project& project, const LocalMap& map, MapCache& cache);
     void computePaths(MapCache& cache, const std::vector<std::vector<int>>& needed);
+    void groupByPaths(MapCache& cache);
+    void groupByRegions(MapCache& cache);
 
     TraversalRules m_rules;
+    LocalPaths m_localPaths;
     QHash<QString, std::shared_ptr<MapCache>> m_cache;
     GridPlanner m_planner;
     Stats m_stats;

@@ -10,6 +10,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QSet>
 
 namespace waymark::cli {
 
@@ -44,9 +45,21 @@ int runValidate(const QStringList& args) {
         return exitCode;
 
     std::vector<Problem> problems = validateProject(loaded->project);
-    for (const Problem& p : TopologyBuilder(rules->first).build(loaded->project).problems)
-        if (std::find(problems.begin(), problems.end(), p) == problems.end())
+    // Which nodes a grid path joins, not the paths themselves: the problems are those of the full
+    // topology, in time linear in the POIs of a map rather than quadratic.
+    const auto key = [](const Problem& p) {
+        return QStringLiteral("%1|%2|%3|%4").arg(int(p.severity)).arg(int(p.kind)).arg(p.id, p.message);
+    };
+    QSet<QString> seen;
+    for (const Problem& p : problems)
+        seen.insert(key(p));
+    for (const Problem& p : TopologyBuilder(rules->first, TopologyBuilder::LocalPaths::ReachabilityOnly)
+                                .build(loaded->project)
+                                .problems)
+        if (!seen.contains(key(p))) {
+            seen.insert(key(p));
             problems.push_back(p);
+        }
     const std::size_t errors =
         loaded->mapErrors.size() +
         std::size_t(std::count_if(problems.begin(), problems.end(),

@@ -1,6 +1,7 @@
 // End-to-end: the waymark executable run the way CI users run it, with no display.
 #include "support/test_files.h"
 
+#include <QElapsedTimer>
 #include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -165,6 +166,44 @@ TEST(Cli, ValidateFindsProblems) {
     EXPECT_TRUE(r.out.contains(QStringLiteral("outside map “icu”"))) << r.out.toStdString();
     EXPECT_TRUE(r.out.contains(QStringLiteral("gone.yaml"))) << r.out.toStdString();
     EXPECT_TRUE(r.out.contains(QStringLiteral("not valid")));
+}
+
+TEST(Cli, ValidateIsFastWithThousandsOfPoisOnOneMap) {
+    // Issue 15, fault 6: 5,000 more POIs on one map of the demo (around its own POIs, some on walls).
+    // Pair-by-pair grid paths took 49 s for 4,000; the issue asks for under 10 s.
+    QTemporaryDir dir;
+    QJsonObject root = json(QString::fromUtf8(test::readFile(demoProject())));
+    QJsonArray maps = root.value(QStringLiteral("maps")).toArray();
+    for (int i = 0; i < maps.size(); ++i) {
+        QJsonObject m = maps.at(i).toObject();
+        m.insert(QStringLiteral("file"), test::sourcePath(QStringLiteral("resources/demo/")) +
+                                             m.value(QStringLiteral("file")).toString());
+        maps.replace(i, m);
+    }
+    root.insert(QStringLiteral("maps"), maps);
+    QJsonArray pois = root.value(QStringLiteral("pois")).toArray();
+    const QJsonObject anchor = pois.at(0).toObject();
+    const QJsonArray at = anchor.value(QStringLiteral("pose")).toArray();
+    QRandomGenerator rng(15);
+    for (int k = 0; k < 5000; ++k) {
+        QJsonObject poi = anchor;
+        poi.insert(QStringLiteral("id"), QStringLiteral("extra-%1").arg(k));
+        poi.insert(QStringLiteral("name"), QStringLiteral("Extra %1").arg(k));
+        poi.insert(QStringLiteral("pose"), QJsonArray{at.at(0).toDouble() + rng.bounded(8.0) - 4.0,
+                                                      at.at(1).toDouble() + rng.bounded(8.0) - 4.0, 0.0});
+        pois.append(poi);
+    }
+    root.insert(QStringLiteral("pois"), pois);
+    writeFile(dir.filePath(QStringLiteral("p.waymark")), QJsonDocument(root).toJson());
+    QElapsedTimer timer;
+    timer.start();
+    const CliRun r = runWaymark({QStringLiteral("validate"), dir.filePath(QStringLiteral("p.waymark"))});
+    const qint64 ms = timer.elapsed();
+    EXPECT_FALSE(r.crashed);
+    EXPECT_TRUE(r.exitCode == 0 || r.exitCode == 1) << r.err.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("POI(s)"))) << r.out.left(2000).toStdString();
+    EXPECT_LT(ms, 10000);
+    std::printf("validate with 5,000 extra POIs on one map: %lld ms\n", static_cast<long long>(ms));
 }
 
 TEST(Cli, ValidateRefusesInconsistentAndNewerProjects) {

@@ -243,6 +243,38 @@ TEST(TopologyBuilder, ManyNodesOnOneMapAreJoinedByOneDijkstraEach) {
     EXPECT_GE(missing, 70); // the locked room
 }
 
+TEST(TopologyBuilder, ReachabilityOnlyReportsWhatThePathSearchReports) {
+    // Issue 15, fault 6: `validate` groups nodes by free region instead of searching every pair. The
+    // oracle is the pair-by-pair search: the same nodes, the same problems in the same order, for rooms
+    // nobody reaches, nodes against walls and on obstacles, over several random floors.
+    for (const unsigned seed : {21u, 22u, 23u, 24u}) {
+        std::mt19937 rng(seed);
+        Project project = randomProject(rng, 3, 12);
+        for (const LocalMap& map : std::vector<LocalMap>(project.maps))
+            for (int k = 0; k < 8; ++k) { // anywhere free: some snap, some stand too close to a wall
+                Poi poi;
+                poi.id = QStringLiteral("loose-%1-%2").arg(map.id).arg(k);
+                poi.name = poi.id;
+                poi.mapId = map.id;
+                const Point2D at = randomFreePoint(rng, *map.grid);
+                poi.pose = {at.x, at.y, 0.0};
+                project.pois.push_back(poi);
+            }
+        project.pois[1].pose = {-50.0, -50.0, 0.0}; // outside its map
+        TopologyBuilder searched;
+        TopologyBuilder reachability(TraversalRules{}, TopologyBuilder::LocalPaths::ReachabilityOnly);
+        const Topology full = searched.build(project);
+        const Topology quick = reachability.build(project);
+        EXPECT_EQ(quick.problems, full.problems) << "seed " << seed;
+        EXPECT_GT(full.problems.size(), 3u) << "seed " << seed;
+        EXPECT_EQ(quick.nodes.size(), full.nodes.size());
+        EXPECT_EQ(quick.countEdges(TopologyEdge::Kind::Local), 0u);
+        EXPECT_EQ(quick.countEdges(TopologyEdge::Kind::Link), full.countEdges(TopologyEdge::Kind::Link));
+        EXPECT_EQ(reachability.lastStats().searches, 0);
+        EXPECT_EQ(reachability.lastStats().pathsComputed, 0);
+    }
+}
+
 TEST(TopologyBuilder, NodesNextToAWallSnapToTheNearestCellWhereTheRobotFits) {
     auto grid = std::make_shared<OccupancyGrid>(60, 40, 0.1, Pose2D{}, OccupancyGrid::Free);
     for (int row = 0; row < 40; ++row)
