@@ -34,6 +34,7 @@ add_library(waymark_io STATIC
     yaml_fields.cpp
     live/json_schema.cpp
     live/link_client.cpp
+    live/link_connection.cpp
     live/link_server.cpp
     live/link_status.cpp
     live/live_link.cpp

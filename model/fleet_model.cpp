@@ -149,6 +149,21 @@ void FleetModel::countDropped() {
     ++m_counts.dropped;
 }
 
+void FleetModel::countExcess() {
+    std::lock_guard lock(m_mutex);
+    ++m_counts.excess;
+}
+
+bool FleetModel::contains(const RobotKey& key) const {
+    std::lock_guard lock(m_mutex);
+    return m_robots.contains(key);
+}
+
+std::size_t FleetModel::robotCount() const {
+    std::lock_guard lock(m_mutex);
+    return std::size_t(m_robots.size());
+}
+
 void FleetModel::clear() {
     std::lock_guard lock(m_mutex);
     m_robots.clear();

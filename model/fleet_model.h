@@ -58,6 +58,7 @@ struct MessageCounts {
     qint64 received = 0; ///< accepted into the model
     qint64 rejected = 0; ///< malformed, failed validation, oversized
     qint64 dropped = 0;  ///< valid but shed under load (high-rate visualization only)
+    qint64 excess = 0;   ///< valid but from new robots over the limits on new robots (see MessageIngest)
 };
 
 /// The fleet as the links report it: one entry per robot. Transports apply messages from their own
@@ -85,6 +86,9 @@ public:
     void apply(const VisualizationReport& report);
     void countRejected();
     void countDropped();
+    void countExcess();
+    bool contains(const RobotKey& key) const;
+    std::size_t robotCount() const;
     void clear();
 
     /// Every robot, sorted by key, with (at most) the last `trailPoints` points of its trail: the views

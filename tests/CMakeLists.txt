@@ -63,7 +63,7 @@ waymark_test(waymark_io_tests
 
 waymark_test(waymark_live_tests
     SOURCES live/vda5050_codec_test.cpp live/fleet_model_test.cpp live/link_server_test.cpp live/mqtt_test.cpp
-            live/json_schema_suite_test.cpp
+            live/json_schema_suite_test.cpp live/link_hardening_test.cpp
     LIBS waymark_io Qt6::WebSockets)
 
 waymark_test(waymark_topology_tests

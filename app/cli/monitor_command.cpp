@@ -189,7 +189,8 @@ int runMonitor(const QStringList& args) {
                                            {QStringLiteral("messages"),
                                             QJsonObject{{QStringLiteral("received"), counts.received},
                                                         {QStringLiteral("rejected"), counts.rejected},
-                                                        {QStringLiteral("dropped"), counts.dropped}}},
+                                                        {QStringLiteral("dropped"), counts.dropped},
+                                                        {QStringLiteral("excess"), counts.excess}}},
                                            {QStringLiteral("problems"), problems}})
                      .toJson(QJsonDocument::Indented);
     } else {
@@ -205,7 +206,8 @@ int runMonitor(const QStringList& args) {
                   << '\n';
         }
         out() << robots.size() << " robot(s); messages received " << counts.received << ", rejected "
-              << counts.rejected << ", dropped " << counts.dropped << '\n';
+              << counts.rejected << ", dropped " << counts.dropped << ", from robots over the limits "
+              << counts.excess << '\n';
         for (const QJsonValue& p : problems)
             out() << "problem: " << p.toObject().value(QStringLiteral("message")).toString() << '\n';
     }

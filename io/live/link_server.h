@@ -1,26 +1,33 @@
 #pragma once
 
+#include "link_connection.h"
 #include "message_ingest.h"
 
 #include <QHash>
 #include <QHostAddress>
 #include <QObject>
 
-class QWebSocket;
-class QWebSocketServer;
+class QTcpServer;
 
 namespace waymark {
 
 struct LinkServerSettings {
     QHostAddress address = QHostAddress::LocalHost;
     quint16 port = 7505; ///< 0 picks a free port
-    /// Required (as ?token= in the URL or a first frame {"token": ...}) when not listening on loopback.
+    /// Required when not listening on loopback, on the upgrade request: ?token= in the URL or an
+    /// "Authorization: Bearer <token>" header. Nothing is accepted from a connection before it.
     QString token;
+    /// Open connections (the upgrade pending included) from one IP address; beyond, refused at once.
+    int maxConnectionsPerAddress = 32;
+    /// The upgrade request's deadline and size (the message limit comes from the ingest's options).
+    int handshakeTimeoutMs = 2000;
+    int maxHandshakeBytes = 4096;
 };
 
 /// The embedded socket link: robots or a simulator connect straight to Waymark over a WebSocket and send
 /// text frames {"topic": ..., "message": ...} carrying the same VDA 5050 messages as MQTT, so a gateway
-/// can bridge the two by copying frames. Lives on its own thread (see LiveLink); decodes there.
+/// can bridge the two by copying frames. Lives on its own thread (see LiveLink); decodes there. What a
+/// connection may do, and what closes it, is LinkConnection's; the limits on robots are the ingest's.
 class LinkServer : public QObject {
     Q_OBJECT
 
@@ -40,21 +47,24 @@ public Q_SLOTS:
 
 private:
     struct Client {
-        bool authorised = false;
         QList<RobotKey> robots;
         QList<RobotKey> signedOff; ///< said OFFLINE themselves
+        NewRobotBudget newRobots;
     };
     void onNewConnection();
-    void onText(QWebSocket* socket, const QString& text);
-    void onDisconnected(QWebSocket* socket);
+    void onText(LinkConnection* connection, const QByteArray& utf8);
+    void onRefused(LinkConnection* connection, quint16 code, const QString& why);
+    void onFinished(LinkConnection* connection);
     bool tokenRequired() const;
+    bool authorize(const QByteArray& target, const QByteArray& authorization) const;
 
     LinkServerSettings m_settings;
     MessageIngest& m_ingest;
     LinkStatus& m_status;
-    QWebSocketServer* m_server;
-    QHash<QWebSocket*, Client> m_clients;
-    QHash<RobotKey, QWebSocket*> m_robotSockets;
+    QTcpServer* m_server;
+    QHash<LinkConnection*, Client> m_clients; ///< every connection, the upgrade pending included
+    QHash<QHostAddress, int> m_perAddress;
+    QHash<RobotKey, LinkConnection*> m_robotSockets;
 };
 
 } // namespace waymark

@@ -71,13 +71,11 @@ TEST_F(LinkTest, BadFramesAreCountedAndTheLinkStaysUp) {
     raw.sendTextMessage(QStringLiteral("{\"topic\": 5}"));
     raw.sendTextMessage(
         QStringLiteral("{\"topic\": \"uagv/v2/sim/r9/state\", \"message\": {\"headerId\": \"x\"}}"));
-    raw.sendTextMessage(QString(2 << 20, QLatin1Char(' '))); // 2 MiB: over the 1 MiB limit
-    raw.sendBinaryMessage(QByteArray("\x01\x02"));
-    ASSERT_TRUE(waitFor([&] { return fleet.counts().rejected == 5; }));
+    ASSERT_TRUE(waitFor([&] { return fleet.counts().rejected == 3; }));
     EXPECT_EQ(raw.state(), QAbstractSocket::ConnectedState); // still connected
-    // Two envelope problems of one peer share a key: four kinds of problem in all.
+    // Two envelope problems of one peer share a key: two kinds of problem in all.
     const auto problems = link.statuses().front()->problems();
-    EXPECT_EQ(problems.size(), 4);
+    EXPECT_EQ(problems.size(), 2);
     // And a good frame on the same connection still gets through.
     raw.sendTextMessage(QString::fromUtf8(
         QJsonDocument(QJsonObject{{QStringLiteral("topic"), QStringLiteral("uagv/v2/sim/r2/state")},
@@ -86,6 +84,11 @@ TEST_F(LinkTest, BadFramesAreCountedAndTheLinkStaysUp) {
     EXPECT_TRUE(waitFor([&] {
         return fleet.robot({QStringLiteral("sim"), QStringLiteral("r2")}).has_value();
     }));
+    // A frame over the 1 MiB limit is not a bad message but a client to stop listening to (issue 15).
+    raw.sendTextMessage(QString(2 << 20, QLatin1Char(' ')));
+    EXPECT_TRUE(waitFor([&] { return raw.state() == QAbstractSocket::UnconnectedState; }));
+    EXPECT_EQ(raw.closeCode(), QWebSocketProtocol::CloseCodeTooMuchData);
+    EXPECT_EQ(fleet.counts().rejected, 4);
 }
 
 TEST_F(LinkTest, ADroppedConnectionMarksItsRobotsBroken) {
@@ -138,15 +141,18 @@ TEST(LinkServer, NotOnLoopbackATokenIsRequired) {
     ASSERT_FALSE(guarded.listen(open));
     const QString base = QStringLiteral("ws://127.0.0.1:%1").arg(guarded.listeningPort());
 
+    // Without the token the upgrade itself is refused: the intruder never gets a WebSocket.
     QWebSocket intruder;
+    bool intruderConnected = false;
+    QObject::connect(&intruder, &QWebSocket::connected, [&] { intruderConnected = true; });
+    QSignalSpy gone(&intruder, &QWebSocket::disconnected);
     intruder.open(QUrl(base));
-    ASSERT_TRUE(waitFor([&] { return intruder.state() == QAbstractSocket::ConnectedState; }));
-    intruder.sendTextMessage(QString::fromUtf8(
-        QJsonDocument(QJsonObject{{QStringLiteral("topic"), QStringLiteral("uagv/v2/sim/x/state")},
-                                  {QStringLiteral("message"), encodeState(stateOf(QStringLiteral("x")))}})
-            .toJson()));
-    EXPECT_TRUE(waitFor([&] { return intruder.state() == QAbstractSocket::UnconnectedState; }));
-    EXPECT_FALSE(fleet.robot({QStringLiteral("sim"), QStringLiteral("x")}));
+    EXPECT_TRUE(
+        waitFor([&] { return gone.count() > 0 || intruder.error() != QAbstractSocket::UnknownSocketError; }));
+    EXPECT_FALSE(intruderConnected);
+    ASSERT_EQ(guarded.statuses().front()->problems().size(), 1);
+    EXPECT_TRUE(guarded.statuses().front()->problems().front().message.contains(
+        QStringLiteral("no valid link token")));
 
     LinkClient robot(QUrl(base + QStringLiteral("/?token=s3cret")));
     robot.open();
