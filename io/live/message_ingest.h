@@ -22,7 +22,7 @@ struct IngestOptions {
     /// grow the fleet without bound. A gateway bringing a large fleet at once fits in the burst.
     int maxRobots = 5000;
     double newRobotsPerSecond = 20.0;
-    double newRobotBurst = 1000.0;
+    double newRobotBurst = 2000.0;
 };
 
 /// A token bucket of robots not seen before, for one connection or one manufacturer.

@@ -259,7 +259,7 @@ TEST_F(LinkHardeningTest, ABinaryFrameClosesTheConnection) {
 }
 
 TEST_F(LinkHardeningTest, MadeUpSerialNumbersDoNotGrowTheFleet) {
-    // Issue 15, fault 3: one connection, 20,000 serial numbers. New robots come at most 1,000 at once,
+    // Issue 15, fault 3: one connection, 20,000 serial numbers. New robots come at most 2,000 at once,
     // then 20 a second, per connection and per manufacturer; the rest is counted as excess.
     listen();
     const qint64 before = residentKiB();
@@ -274,8 +274,8 @@ TEST_F(LinkHardeningTest, MadeUpSerialNumbersDoNotGrowTheFleet) {
     ASSERT_TRUE(waitFor([&] { return fleet.counts().received + fleet.counts().excess == kSerials; }, 60000))
         << fleet.counts().received << " + " << fleet.counts().excess;
     const double seconds = timer.elapsed() / 1000.0;
-    EXPECT_GE(fleet.robotCount(), 1000u);
-    EXPECT_LE(double(fleet.robotCount()), 1000 + 20 * seconds + 1);
+    EXPECT_GE(fleet.robotCount(), 2000u);
+    EXPECT_LE(double(fleet.robotCount()), 2000 + 20 * seconds + 1);
     EXPECT_EQ(fleet.counts().excess, qint64(kSerials - fleet.robotCount()));
     EXPECT_LT(residentKiB() - before, 60 * 1024) << "KiB grown";
     const auto problems = link.statuses().front()->problems();

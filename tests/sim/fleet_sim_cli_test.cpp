@@ -297,6 +297,8 @@ TEST(FleetSimCli, MonitorReportsTheSimulatedFleet) {
     EXPECT_GT(counts.value(QStringLiteral("received")).toInt(), 3 * 10 * 3);
     EXPECT_EQ(counts.value(QStringLiteral("rejected")).toInt(), 0);
     EXPECT_EQ(counts.value(QStringLiteral("dropped")).toInt(), 0);
+    ASSERT_TRUE(counts.contains(QStringLiteral("excess"))); // robots over the limits on new robots
+    EXPECT_EQ(counts.value(QStringLiteral("excess")).toInt(), 0);
     const Project project = test::loadDemoProject();
     for (int i = 0; i < robots.size(); ++i) {
         const QJsonObject r = robots.at(i).toObject();
