@@ -214,11 +214,16 @@ TEST_F(LinkHardeningTest, ConnectionsFromOneAddressAreCapped) {
     const auto problems = link.statuses().front()->problems();
     ASSERT_FALSE(problems.isEmpty());
     EXPECT_TRUE(problems.front().message.contains(QStringLiteral("more than 32 connections")));
-    // Closed connections free their places.
+    // Closed connections free their places, once the server has seen them go (a client refused before
+    // that tries again, as LinkClient does).
     clients.clear();
     QWebSocket later;
-    later.open(url());
-    EXPECT_TRUE(waitFor([&] { return later.state() == QAbstractSocket::ConnectedState; }));
+    bool admitted = false;
+    for (int attempt = 0; attempt < 20 && !admitted; ++attempt) {
+        later.open(url());
+        admitted = waitFor([&] { return later.state() == QAbstractSocket::ConnectedState; }, 500);
+    }
+    EXPECT_TRUE(admitted);
 }
 
 TEST_F(LinkHardeningTest, SixtyMegabytesAreNotHeldForAnyone) {
