@@ -32,6 +32,7 @@ add_library(waymark_gui STATIC
     gui/annotations_model.cpp
     gui/autosaver.cpp
     gui/connections_dock.cpp
+    gui/dialog_title_width.cpp
     gui/fleet_dock.cpp
     gui/fleet_table_model.cpp
     gui/find_dialog.cpp

@@ -15,18 +15,10 @@ namespace {
 constexpr double kPoiLengthPx = 22.0;
 constexpr double kTagSidePx = 18.0;
 
+/// Draws a label with its baseline starting at `anchor`, as exported images have always placed them.
 void drawLabel(QPainter& painter, const QPointF& anchor, const QString& text, const QColor& color) {
-    QFont font(QStringLiteral("DejaVu Sans"));
-    font.setPixelSize(13);
-    font.setBold(true);
-    painter.setFont(font);
-    const QFontMetricsF metrics(font);
-    const QRectF box = metrics.boundingRect(text).translated(anchor).adjusted(-3, -1, 3, 1);
-    painter.setPen(Qt::NoPen);
-    painter.setBrush(QColor(255, 255, 255, 215));
-    painter.drawRoundedRect(box, 3, 3);
-    painter.setPen(color);
-    painter.drawText(anchor, text);
+    const QRectF box = markerLabelBox(text);
+    drawMarkerLabel(painter, box.translated(anchor - markerLabelBaseline(text)), text, color);
 }
 
 double niceScaleBarLength(double metresPerPixel, double maxPixels) {
@@ -68,6 +60,32 @@ void drawLegend(QPainter& painter, const LocalMap& map, const OccupancyGrid& gri
 
 } // namespace
 
+QFont markerLabelFont() {
+    QFont font(QStringLiteral("DejaVu Sans"));
+    font.setPixelSize(13);
+    font.setBold(true);
+    return font;
+}
+
+QRectF markerLabelBox(const QString& text) {
+    const QRectF ink = QFontMetricsF(markerLabelFont()).boundingRect(text);
+    return QRectF(0, 0, ink.width() + 6, ink.height() + 2);
+}
+
+QPointF markerLabelBaseline(const QString& text) {
+    const QRectF ink = QFontMetricsF(markerLabelFont()).boundingRect(text);
+    return QPointF(3, 1) - ink.topLeft();
+}
+
+void drawMarkerLabel(QPainter& painter, const QRectF& box, const QString& text, const QColor& color) {
+    painter.setFont(markerLabelFont());
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(QColor(255, 255, 255, 215));
+    painter.drawRoundedRect(box, 3, 3);
+    painter.setPen(color);
+    painter.drawText(box.topLeft() + markerLabelBaseline(text), text);
+}
+
 double mapImagePixelsPerCell(const OccupancyGrid& grid, int longestSidePx) {
     const int longest = std::max(grid.width(), grid.height());
     if (longest < longestSidePx)
@@ -88,7 +106,7 @@ QTransform mapToImageTransform(const OccupancyGrid& grid, double pixelsPerCell) 
     return toGrid * cellsToImage;
 }
 
-void drawPoiMarker(QPainter& painter, const QPointF& at, double headingRad, const QString& label) {
+void drawPoiSymbol(QPainter& painter, const QPointF& at, double headingRad) {
     painter.save();
     painter.translate(at);
     painter.rotate(-headingRad * 180.0 / std::numbers::pi); // image y points down
@@ -107,10 +125,14 @@ void drawPoiMarker(QPainter& painter, const QPointF& at, double headingRad, cons
     painter.setBrush(QColor(214, 39, 40));
     painter.drawEllipse(QPointF(0, 0), 5.5, 5.5);
     painter.restore();
-    drawLabel(painter, at + QPointF(10, -10), label, QColor(0, 70, 140));
 }
 
-void drawSwitchingNodeMarker(QPainter& painter, const QPointF& at, double headingRad, int tagId) {
+void drawPoiMarker(QPainter& painter, const QPointF& at, double headingRad, const QString& label) {
+    drawPoiSymbol(painter, at, headingRad);
+    drawLabel(painter, at + QPointF(10, -10), label, kPoiLabelColor);
+}
+
+void drawSwitchingNodeSymbol(QPainter& painter, const QPointF& at, double headingRad) {
     painter.save();
     painter.translate(at);
     painter.rotate(-headingRad * 180.0 / std::numbers::pi);
@@ -125,7 +147,11 @@ void drawSwitchingNodeMarker(QPainter& painter, const QPointF& at, double headin
     painter.setPen(QPen(QColor(230, 120, 0), 2));
     painter.drawLine(QPointF(0, 0), QPointF(s * 0.9, 0)); // heading tick
     painter.restore();
-    drawLabel(painter, at + QPointF(12, 18), QStringLiteral("tag %1").arg(tagId), QColor(160, 70, 0));
+}
+
+void drawSwitchingNodeMarker(QPainter& painter, const QPointF& at, double headingRad, int tagId) {
+    drawSwitchingNodeSymbol(painter, at, headingRad);
+    drawLabel(painter, at + QPointF(12, 18), QStringLiteral("tag %1").arg(tagId), kSwitchingNodeLabelColor);
 }
 
 QImage renderAnnotatedMap(const Project& project, const LocalMap& map, const MapImageOptions& options) {

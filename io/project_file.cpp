@@ -6,6 +6,7 @@
 #include "ros_map.h"
 #include "schedule_json.h"
 
+#include "model/floor_order.h"
 #include "model/project_validator.h"
 
 #include <QDir>
@@ -290,6 +291,9 @@ Result<Project> projectFromJson(const QByteArray& json, const QString& path) {
     if (!path.isEmpty())
         for (LocalMap& m : project.maps)
             m.sourcePath = resolveMapPath(path, m.sourcePath);
+    // Files written before orders were kept contiguous may have gaps (0, 1, 4, 5) left by removed
+    // floors; they read as 0..n-1, in the same order, with nothing to warn about.
+    makeFloorOrdersContiguous(project);
 
     const auto problems = checkIntegrity(project);
     if (!problems.empty()) {

@@ -12,6 +12,7 @@ add_library(waymark_model STATIC
     doorplate_payload.cpp
     doorplate_template.cpp
     floor_import.cpp
+    floor_order.cpp
     field_rules.cpp
     floor_segmentation.cpp
     huge_pages.cpp

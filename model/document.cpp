@@ -6,6 +6,7 @@
 #include "commands/set_pressure_reference_command.h"
 #include "commands/set_property_command.h"
 #include "commands/set_schedule_command.h"
+#include "floor_order.h"
 
 #include <cmath>
 
@@ -101,9 +102,29 @@ bool Document::setProperty(ObjectKind kind, const QString& id, Property property
     writeProperty(*m_project, kind, id, property, *oldValue);
     if (normalized == *oldValue)
         return true;
+    if (kind == ObjectKind::Floor && property == Property::Order)
+        return moveFloor(id, normalized.toInt(), text);
     auto* command = new SetPropertyCommand(this, kind, id, property, *oldValue, normalized);
     if (!text.isEmpty())
         command->setText(text);
+    m_undoStack->push(command);
+    return true;
+}
+
+bool Document::moveFloor(const QString& id, int to, const QString& text) {
+    const FloorOrders changes = floorOrdersMoving(*m_project, id, to);
+    if (changes.empty())
+        return true;
+    // One step: the floor and those it passes, so that the orders stay 0..n-1.
+    const Floor* floor = m_project->find<Floor>(id);
+    auto* command =
+        new QUndoCommand(text.isEmpty() ? QStringLiteral("Move floor “%1” to order %2")
+                                              .arg(floor->name.isEmpty() ? id : floor->name)
+                                              .arg(std::clamp(to, 0, int(m_project->floors.size()) - 1))
+                                        : text);
+    for (const auto& [floorId, newOrder] : changes)
+        new SetPropertyCommand(this, ObjectKind::Floor, floorId, Property::Order,
+                               m_project->find<Floor>(floorId)->order, newOrder, command);
     m_undoStack->push(command);
     return true;
 }

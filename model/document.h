@@ -94,6 +94,9 @@ Q_SIGNALS:
     void doorplateTemplatesChanged(const QString& id);
 
 private:
+    /// setProperty of a floor's order: moves it there and renumbers the floors it passes.
+    bool moveFloor(const QString& id, int to, const QString& text);
+
     std::unique_ptr<Project> m_project;
     std::unique_ptr<QUndoStack> m_undoStack;
     QString m_filePath;

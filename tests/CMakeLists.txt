@@ -51,7 +51,7 @@ waymark_test(waymark_model_tests
             model/object_property_test.cpp model/project_validator_test.cpp
             model/vcard_test.cpp model/doorplate_payload_test.cpp model/doorplate_template_test.cpp
             model/field_rules_test.cpp model/project_search_test.cpp
-            model/schedule_edit_test.cpp
+            model/schedule_edit_test.cpp model/floor_order_test.cpp
     LIBS waymark_model)
 
 waymark_test(waymark_io_tests
@@ -74,6 +74,10 @@ waymark_test(waymark_route_panel_tests WIDGETS
     SOURCES widgets/route_panel_test.cpp
     LIBS waymark_map_editor waymark_io)
 
+waymark_test(waymark_map_view_tests WIDGETS
+    SOURCES widgets/map_labels_test.cpp widgets/scale_bar_test.cpp
+    LIBS waymark_map_editor waymark_io)
+
 waymark_test(waymark_quantity_layer_tests WIDGETS
     SOURCES widgets/quantity_layer_test.cpp widgets/pressure_layer_dialog_test.cpp
     LIBS waymark_map_editor waymark_sim waymark_io)
@@ -87,7 +91,7 @@ target_compile_definitions(waymark_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:
 waymark_test(waymark_gui_tests WIDGETS
     SOURCES gui/main_window_test.cpp gui/editing_test.cpp gui/large_map_test.cpp gui/live_gui_test.cpp
             gui/simulated_fleet_test.cpp gui/editor_faults_test.cpp gui/find_and_schedules_test.cpp
-            gui/annotate_run_dialog_test.cpp gui/gui_test_helpers.cpp
+            gui/annotate_run_dialog_test.cpp gui/editor_finish_test.cpp gui/gui_test_helpers.cpp
     LIBS waymark_gui)
 add_dependencies(waymark_gui_tests waymark-sim waymark-explore-sim)
 target_compile_definitions(waymark_gui_tests PRIVATE WAYMARK_SIM_PROGRAM="$<TARGET_FILE:waymark-sim>"

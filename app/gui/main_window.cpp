@@ -3,6 +3,7 @@
 
 #include "annotations_dock.h"
 #include "autosaver.h"
+#include "dialog_title_width.h"
 #include "find_dialog.h"
 #include "live_session.h"
 #include "maps_floors_dock.h"
@@ -69,6 +70,8 @@ MainWindow::MainWindow(std::optional<quint16> linkPort, QWidget* parent)
     m_tools->addStandardTools();
     m_tools->setView(m_view);
     m_view->setToolManager(m_tools);
+    // Every dialog wide enough for its title, whichever library opens it.
+    qApp->installEventFilter(new DialogTitleWidth(this));
     statusBar()->addPermanentWidget(m_cursorLabel);
     statusBar()->addPermanentWidget(m_zoomLabel);
     connect(m_view, &MapView::cursorMoved, m_cursorLabel, &QLabel::setText);

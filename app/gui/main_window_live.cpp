@@ -42,11 +42,6 @@ RobotLook lookOf(const RobotStatus& r, Liveness liveness) {
     return r.hasFatalError() ? RobotLook::Fatal : RobotLook::Normal;
 }
 
-/// Window managers cut a title that is wider than its small dialog ("Simula…obots").
-void wideEnoughForTitle(QDialog& dialog) {
-    dialog.setMinimumWidth(std::max(320, dialog.fontMetrics().horizontalAdvance(dialog.windowTitle()) + 160));
-}
-
 } // namespace
 
 void MainWindow::createLiveDocks(std::optional<quint16> linkPort) {
@@ -91,7 +86,6 @@ void MainWindow::createLiveDocks(std::optional<quint16> linkPort) {
         dialog.setLabelText(QStringLiteral("How many robots:"));
         dialog.setIntRange(1, 500);
         dialog.setIntValue(settings.value(QStringLiteral("live/simulatedRobots"), 6).toInt());
-        wideEnoughForTitle(dialog);
         if (dialog.exec() != QDialog::Accepted)
             return;
         const int robots = dialog.intValue();
@@ -246,7 +240,6 @@ void MainWindow::askWhereToSend(const RobotKey& robot) {
     dialog.setLabelText(QStringLiteral("Destination:"));
     dialog.setComboBoxItems(names);
     dialog.setComboBoxEditable(false);
-    wideEnoughForTitle(dialog);
     if (dialog.exec() == QDialog::Accepted)
         if (const Poi* poi = m_document->project().poiByName(dialog.textValue()))
             sendRobotTo(robot, poi->id);

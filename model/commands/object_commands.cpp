@@ -1,5 +1,7 @@
 #include "object_commands.h"
 
+#include "../floor_order.h"
+
 #include "set_placement_command.h"
 #include "set_property_command.h"
 
@@ -39,6 +41,12 @@ std::unique_ptr<QUndoCommand> removeWithDependents(Document* document, const QSt
                                    QString(), command.get());
     }
     new RemoveObjectCommand<T>(document, id, command.get());
+    if constexpr (std::is_same_v<T, Floor>) {
+        // The floors above close the gap, in the same step: orders stay 0..n-1.
+        for (const auto& [floorId, order] : floorOrdersWithout(project, id))
+            new SetPropertyCommand(document, ObjectKind::Floor, floorId, Property::Order,
+                                   project.find<Floor>(floorId)->order, order, command.get());
+    }
     return command;
 }
 

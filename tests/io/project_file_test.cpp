@@ -8,6 +8,8 @@
 #include <QJsonObject>
 #include <QTemporaryDir>
 
+#include <map>
+
 #include <gtest/gtest.h>
 
 using namespace waymark;
@@ -248,4 +250,48 @@ TEST(ProjectFile, AVersionOneProjectIsMigratedAndSavedAsTheCurrentVersion) {
     EXPECT_EQ(again.value().pois, project.value().pois);
     EXPECT_EQ(again.value().maps.front().sourcePath, project.value().maps.front().sourcePath); // same file
     EXPECT_EQ(projectMigrations().size(), std::size_t(kProjectFormatVersion - 1));
+}
+
+// Issue 14: files saved before floor orders were kept contiguous (0, 1, 4, 5 after removals) read as
+// 0..n-1 in the same order, quietly, and are saved so.
+TEST(ProjectFile, FloorOrderGapsOfOlderFilesCloseUpWithoutAWarning) {
+    QJsonObject root = sampleJson();
+    QJsonArray floors;
+    for (const auto& [id, order] :
+         {std::pair("top", 5), std::pair("low", 0), std::pair("mid", 4), std::pair("ground", 1)})
+        floors.append(QJsonObject{{QStringLiteral("id"), QString::fromLatin1(id)},
+                                  {QStringLiteral("name"), QString::fromLatin1(id)},
+                                  {QStringLiteral("order"), order}});
+    root.insert(QStringLiteral("floors"), floors);
+    QJsonArray maps = root.value(QStringLiteral("maps")).toArray();
+    QJsonObject a = maps.at(0).toObject();
+    a.insert(QStringLiteral("floor"), QStringLiteral("mid"));
+    maps.replace(0, a);
+    root.insert(QStringLiteral("maps"), maps);
+
+    static QStringList messages;
+    messages.clear();
+    const QtMessageHandler previous =
+        qInstallMessageHandler([](QtMsgType, const QMessageLogContext&, const QString& m) { messages << m; });
+    auto project = projectFromJson(QJsonDocument(root).toJson(), QStringLiteral("old.waymark"));
+    qInstallMessageHandler(previous);
+    ASSERT_TRUE(project) << project.error().toString().toStdString();
+    EXPECT_TRUE(messages.isEmpty()) << messages.join(QLatin1Char('\n')).toStdString();
+    std::map<QString, int> orders;
+    for (const Floor& f : project.value().floors)
+        orders[f.id] = f.order;
+    EXPECT_EQ(orders, (std::map<QString, int>{{QStringLiteral("low"), 0},
+                                              {QStringLiteral("ground"), 1},
+                                              {QStringLiteral("mid"), 2},
+                                              {QStringLiteral("top"), 3}}));
+    EXPECT_EQ(project.value().maps.front().floorId, QStringLiteral("mid"));
+
+    const QJsonArray saved = QJsonDocument::fromJson(projectToJson(project.value()))
+                                 .object()
+                                 .value(QStringLiteral("floors"))
+                                 .toArray();
+    QList<int> savedOrders;
+    for (const QJsonValue& f : saved)
+        savedOrders << f.toObject().value(QStringLiteral("order")).toInt();
+    EXPECT_EQ(savedOrders, (QList<int>{3, 0, 2, 1})); // the file's order of floors, renumbered
 }

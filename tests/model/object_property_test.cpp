@@ -15,7 +15,8 @@ struct PropertyCase {
 
 Project oneOfEach() {
     Project p;
-    p.floors = {Floor{QStringLiteral("f"), QStringLiteral("Floor"), 0, 0, std::nullopt}};
+    p.floors = {Floor{QStringLiteral("f"), QStringLiteral("Floor"), 0, 0, std::nullopt},
+                Floor{QStringLiteral("f2"), QStringLiteral("Floor 2"), 1, 3, std::nullopt}};
     p.maps = {LocalMap{QStringLiteral("m"),
                        QStringLiteral("Map"),
                        QStringLiteral("f"),
@@ -42,7 +43,7 @@ std::vector<PropertyCase> cases() {
     const auto s = [](const char* text) { return QVariant(QString::fromUtf8(text)); };
     return {
         {ObjectKind::Floor, "f", Property::Name, s("Ground")},
-        {ObjectKind::Floor, "f", Property::Order, 3},
+        {ObjectKind::Floor, "f", Property::Order, 1}, // above the other floor, which moves down
         {ObjectKind::Floor, "f", Property::ElevationM, 4.2},
         {ObjectKind::Floor, "f", Property::MeanPressureHpa, 1009.5},
         {ObjectKind::Map, "m", Property::Name, s("Røntgen wing")},

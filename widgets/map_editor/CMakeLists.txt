@@ -2,12 +2,14 @@
 add_library(waymark_map_editor STATIC
     annotation_item.cpp
     grid_layer_item.cpp
+    label_placement.cpp
     map_scene.cpp
     exploration_overlay_item.cpp
     map_view.cpp
     pressure_layer_dialog.cpp
     quantity_layer_item.cpp
     route_panel.cpp
+    scale_bar.cpp
     robot_layer_item.cpp
     selection_model.cpp
     topology_overlay_item.cpp

@@ -3,7 +3,6 @@
 #include "io/map_image_renderer.h"
 
 #include <QFont>
-#include <QFontMetricsF>
 #include <QPainter>
 
 #include <cmath>
@@ -26,8 +25,29 @@ AnnotationItem::AnnotationItem(ObjectRef ref, QGraphicsItem* parent)
 void AnnotationItem::setCompact(bool compact) {
     if (compact == m_compact)
         return;
+    prepareGeometryChange();
     m_compact = compact;
+    updateGeometry();
     update();
+}
+
+void AnnotationItem::setLabelSide(std::optional<LabelSide> side) {
+    if (side == m_labelSide)
+        return;
+    prepareGeometryChange();
+    m_labelSide = side;
+    updateGeometry();
+    update();
+}
+
+std::optional<QRectF> AnnotationItem::labelRect() const {
+    // The selection always shows its label, until the view finds it a better side.
+    const auto side = m_labelSide     ? m_labelSide
+                      : m_highlighted ? std::optional(preferredLabelSide())
+                                      : std::nullopt;
+    if ((m_compact && !m_highlighted) || !side || m_labelSize.isEmpty())
+        return std::nullopt;
+    return labelBox(QPointF(0, 0), m_labelSize, labelClearance(), *side);
 }
 
 void AnnotationItem::setHeading(double radians) {
@@ -51,8 +71,10 @@ void AnnotationItem::setLabel(const QString& label) {
 void AnnotationItem::setHighlighted(bool highlighted) {
     if (highlighted == m_highlighted)
         return;
+    prepareGeometryChange();
     m_highlighted = highlighted;
     setZValue(highlighted ? 20 : 10);
+    updateGeometry();
     update();
 }
 
@@ -69,13 +91,12 @@ QPointF AnnotationItem::handleOffset() const {
 }
 
 void AnnotationItem::updateGeometry() {
-    QFont font(QStringLiteral("DejaVu Sans"));
-    font.setPixelSize(13);
-    font.setBold(true);
-    const QRectF text =
-        QFontMetricsF(font).boundingRect(markerLabel()).translated(10, -10).adjusted(-4, -2, 4, 2);
+    const QString text = markerLabel();
+    m_labelSize = text.isEmpty() ? QSizeF() : markerLabelBox(text).size();
     const double r = kHandleDistancePx + kHandleRadiusPx + 2;
-    m_bounds = QRectF(-r, -r, 2 * r, 2 * r).united(text).united(text.translated(2, 28));
+    m_bounds = QRectF(-r, -r, 2 * r, 2 * r);
+    if (const auto label = labelRect())
+        m_bounds = m_bounds.united(label->adjusted(-1, -1, 1, 1));
 }
 
 QRectF AnnotationItem::boundingRect() const {
@@ -107,6 +128,8 @@ void AnnotationItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, Q
         painter->drawEllipse(QPointF(0, 0), kMarkerRadiusPx, kMarkerRadiusPx);
     }
     paintMarker(painter);
+    if (const auto box = labelRect())
+        drawMarkerLabel(*painter, *box, markerLabel(), labelColor());
     if (m_highlighted) {
         const QPointF handle = handleOffset();
         painter->setPen(QPen(QColor(255, 170, 0), 1.5, Qt::DashLine));
@@ -131,16 +154,20 @@ void AnnotationItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, Q
 
 PoiItem::PoiItem(const QString& poiId, QGraphicsItem* parent)
     : AnnotationItem({ObjectKind::Poi, poiId}, parent) {
-    updateGeometry();
+    setLabelSide(preferredLabelSide());
 }
 
 void PoiItem::paintMarker(QPainter* painter) const {
-    drawPoiMarker(*painter, QPointF(0, 0), heading(), label());
+    drawPoiSymbol(*painter, QPointF(0, 0), heading());
+}
+
+QColor PoiItem::labelColor() const {
+    return kPoiLabelColor;
 }
 
 SwitchingNodeItem::SwitchingNodeItem(const QString& nodeId, QGraphicsItem* parent)
     : AnnotationItem({ObjectKind::SwitchingNode, nodeId}, parent) {
-    updateGeometry();
+    setLabelSide(preferredLabelSide());
 }
 
 void SwitchingNodeItem::setTagId(int tagId) {
@@ -157,7 +184,11 @@ QString SwitchingNodeItem::markerLabel() const {
 }
 
 void SwitchingNodeItem::paintMarker(QPainter* painter) const {
-    drawSwitchingNodeMarker(*painter, QPointF(0, 0), heading(), m_tagId);
+    drawSwitchingNodeSymbol(*painter, QPointF(0, 0), heading());
+}
+
+QColor SwitchingNodeItem::labelColor() const {
+    return kSwitchingNodeLabelColor;
 }
 
 } // namespace waymark

@@ -1,8 +1,11 @@
 #pragma once
 
+#include "label_placement.h"
 #include "selection_model.h"
 
 #include <QGraphicsItem>
+
+#include <optional>
 
 namespace waymark {
 
@@ -35,6 +38,18 @@ public:
     void setCompact(bool compact);
     bool isCompact() const { return m_compact; }
 
+    /// The label's text, its box's size, how far it keeps from the marker and the side it prefers.
+    QString labelText() const { return markerLabel(); }
+    QSizeF labelSize() const { return m_labelSize; }
+    virtual double labelClearance() const = 0;
+    virtual LabelSide preferredLabelSide() const = 0;
+    /// Puts the label on a side of the marker (the view lays labels out so that none covers another), or
+    /// hides it (nullopt).
+    void setLabelSide(std::optional<LabelSide> side);
+    std::optional<LabelSide> labelSide() const { return m_labelSide; }
+    /// The label's box as drawn, item (device pixel) coordinates; nullopt when none is drawn.
+    std::optional<QRectF> labelRect() const;
+
     /// Where the heading handle is, in item (device pixel) coordinates.
     QPointF handleOffset() const;
 
@@ -45,6 +60,7 @@ public:
 protected:
     virtual void paintMarker(QPainter* painter) const = 0;
     virtual QString markerLabel() const = 0;
+    virtual QColor labelColor() const = 0;
     /// Recomputes the bounds from the label; subclasses call it once constructed and on label changes.
     void updateGeometry();
 
@@ -54,17 +70,22 @@ private:
     QString m_label;
     bool m_highlighted = false;
     bool m_compact = false;
+    std::optional<LabelSide> m_labelSide;
     QString m_warning;
+    QSizeF m_labelSize;
     QRectF m_bounds;
 };
 
 class PoiItem : public AnnotationItem {
 public:
     explicit PoiItem(const QString& poiId, QGraphicsItem* parent = nullptr);
+    double labelClearance() const override { return 7.0; }
+    LabelSide preferredLabelSide() const override { return LabelSide::NorthEast; }
 
 protected:
     void paintMarker(QPainter* painter) const override;
     QString markerLabel() const override { return label(); }
+    QColor labelColor() const override;
 };
 
 class SwitchingNodeItem : public AnnotationItem {
@@ -72,10 +93,13 @@ public:
     explicit SwitchingNodeItem(const QString& nodeId, QGraphicsItem* parent = nullptr);
     void setTagId(int tagId);
     int tagId() const { return m_tagId; }
+    double labelClearance() const override { return 9.0; }
+    LabelSide preferredLabelSide() const override { return LabelSide::SouthEast; }
 
 protected:
     void paintMarker(QPainter* painter) const override;
     QString markerLabel() const override;
+    QColor labelColor() const override;
 
 private:
     int m_tagId = 0;

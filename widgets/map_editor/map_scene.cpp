@@ -273,6 +273,7 @@ void MapScene::syncPoi(const QString& id) {
     item->setPos(toScene({pose->x, pose->y}));
     item->setHeading(toSceneHeading(pose->theta));
     updateWarning(item, *pose);
+    Q_EMIT labelsChanged();
 }
 
 void MapScene::syncSwitchingNode(const QString& id) {
@@ -293,11 +294,14 @@ void MapScene::syncSwitchingNode(const QString& id) {
     item->setPos(toScene({pose->x, pose->y}));
     item->setHeading(toSceneHeading(pose->theta));
     updateWarning(item, *pose);
+    Q_EMIT labelsChanged();
 }
 
 void MapScene::removeItem(const ObjectRef& ref) {
-    if (AnnotationItem* item = m_items.take(refKey(ref)))
+    if (AnnotationItem* item = m_items.take(refKey(ref))) {
         delete item;
+        Q_EMIT labelsChanged();
+    }
 }
 
 void MapScene::onDocumentChanged(const Change& change) {
@@ -322,10 +326,12 @@ void MapScene::onDocumentChanged(const Change& change) {
 void MapScene::onSelectionChanged() {
     for (AnnotationItem* item : std::as_const(m_items))
         item->setHighlighted(m_selection->isSelected(item->ref()));
+    Q_EMIT labelsChanged();
 }
 
 void MapScene::setRobots(std::vector<RobotMarker> robots) {
     m_robots->setRobots(std::move(robots));
+    Q_EMIT labelsChanged();
 }
 
 const RobotMarker* MapScene::robot(const QString& id) const {

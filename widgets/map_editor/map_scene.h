@@ -76,6 +76,7 @@ public:
     const RobotMarker* robot(const QString& id) const;
     const std::vector<RobotMarker>& robots() const;
     std::size_t robotCount() const;
+    RobotLayerItem* robotLayer() const { return m_robots; }
     void setColorScheme(ColorScheme scheme);
 
     /// A pressure or temperature map over the grid (replacing any before); clearQuantityLayer removes it.
@@ -89,6 +90,9 @@ public:
 Q_SIGNALS:
     /// The map this scene shows was removed from the project.
     void mapRemoved();
+    /// A marker or label came, went, moved, changed its text or its selection: the view lays the labels
+    /// out again.
+    void labelsChanged();
 
 private:
     static QString refKey(const ObjectRef& ref);

@@ -1,8 +1,11 @@
 #include "map_view.h"
 
+#include "annotation_item.h"
 #include "grid_layer_item.h"
+#include "label_placement.h"
 #include "map_scene.h"
 #include "robot_layer_item.h"
+#include "scale_bar.h"
 #include "tools/abstract_tool.h"
 #include "tools/annotation_editing.h"
 #include "tools/tool_manager.h"
@@ -34,6 +37,9 @@ MapView::MapView(QWidget* parent)
     connect(horizontalScrollBar(), &QScrollBar::valueChanged, this, &MapView::updateAnnotationDetail);
     connect(verticalScrollBar(), &QScrollBar::valueChanged, this, &MapView::updateAnnotationDetail);
     connect(this, &MapView::zoomChanged, this, &MapView::updateAnnotationDetail);
+    m_labelLayout.setSingleShot(true);
+    m_labelLayout.setInterval(0);
+    connect(&m_labelLayout, &QTimer::timeout, this, &MapView::layoutLabels);
 }
 
 void MapView::updateAnnotationDetail() {
@@ -45,12 +51,69 @@ void MapView::updateAnnotationDetail() {
     for (QGraphicsItem* item : s->items(visible, Qt::IntersectsItemBoundingRect, Qt::AscendingOrder))
         inView += item->flags().testFlag(QGraphicsItem::ItemIgnoresTransformations);
     s->setCompactAnnotations(inView > kMaxLabelledAnnotations);
+    layoutLabels();
+}
+
+void MapView::layoutLabels() {
+    m_labelLayout.stop();
+    MapScene* s = mapScene();
+    if (!s)
+        return;
+    // Markers a little outside the view take part too: their labels may reach into it.
+    const QRectF near = QRectF(viewport()->rect()).adjusted(-300, -300, 300, 300);
+    const QTransform toView = viewportTransform();
+    std::vector<LabelRequest> requests;
+    std::vector<AnnotationItem*> items;
+    // Only the markers near the view (a scene index query, not every marker of the map), in the same
+    // order every time, so that equal ranks do not swap places between two layouts.
+    for (QGraphicsItem* item : s->items(mapToScene(near.toAlignedRect()).boundingRect(),
+                                        Qt::IntersectsItemBoundingRect, Qt::DescendingOrder, toView))
+        if (auto* a = dynamic_cast<AnnotationItem*>(item);
+            a && !a->labelSize().isEmpty() &&
+            (!a->isCompact() || a->isHighlighted() || m_hoveredAnnotation == a->ref()))
+            items.push_back(a);
+    std::sort(items.begin(), items.end(), [](const AnnotationItem* a, const AnnotationItem* b) {
+        return std::pair(int(a->ref().kind), a->ref().id) < std::pair(int(b->ref().kind), b->ref().id);
+    });
+    for (AnnotationItem* item : items) {
+        const auto side = item->labelSide();
+        requests.push_back({toView.map(item->pos()), item->labelSize(), item->labelClearance(),
+                            item->ref().kind == ObjectKind::Poi ? 2 : 3,
+                            item->isHighlighted() || m_hoveredAnnotation == item->ref(),
+                            item->preferredLabelSide(), side ? int(*side) : -1});
+    }
+    RobotLayerItem* layer = s->robotLayer();
+    std::vector<QString> robots;
+    for (const RobotMarker& r : layer->robots()) {
+        const QPointF anchor = toView.map(s->toScene({r.pose.x, r.pose.y}));
+        if (r.label.isEmpty() || !near.contains(anchor))
+            continue;
+        const auto side = layer->labelSide(r.id);
+        requests.push_back({anchor, layer->labelSize(r), RobotLayerItem::kLabelClearance, 1,
+                            r.id == m_hoveredRobot, RobotLayerItem::kPreferredLabelSide,
+                            side ? int(*side) : -1});
+        robots.push_back(r.id);
+    }
+    const std::vector<int> sides = placeLabels(requests);
+    const auto sideOf = [](int side) { return side < 0 ? std::nullopt : std::optional(LabelSide(side)); };
+    for (std::size_t i = 0; i < items.size(); ++i)
+        items[i]->setLabelSide(sideOf(sides[i]));
+    QHash<QString, std::optional<LabelSide>> robotSides;
+    for (std::size_t i = 0; i < robots.size(); ++i)
+        robotSides.insert(robots[i], sideOf(sides[items.size() + i]));
+    layer->setLabelSides(std::move(robotSides));
 }
 
 void MapView::setMapScene(MapScene* scene) {
+    if (mapScene())
+        disconnect(mapScene(), &MapScene::labelsChanged, &m_labelLayout, nullptr);
+    m_hoveredAnnotation.reset();
+    m_hoveredRobot.clear();
     setScene(scene);
-    if (scene)
+    if (scene) {
+        connect(scene, &MapScene::labelsChanged, &m_labelLayout, qOverload<>(&QTimer::start));
         fitMap();
+    }
     updateAnnotationDetail();
     viewport()->update();
 }
@@ -153,6 +216,7 @@ void MapView::mouseMoveEvent(QMouseEvent* event) {
         return;
     }
     reportCursor(pos);
+    updateHover(pos);
     if (m_tools && m_tools->activeTool() && mapScene())
         m_tools->activeTool()->mouseMoved(this, event);
 }
@@ -197,6 +261,11 @@ void MapView::keyReleaseEvent(QKeyEvent* event) {
 
 void MapView::leaveEvent(QEvent* event) {
     Q_EMIT cursorMoved(QString());
+    if (m_hoveredAnnotation || !m_hoveredRobot.isEmpty()) {
+        m_hoveredAnnotation.reset();
+        m_hoveredRobot.clear();
+        layoutLabels();
+    }
     QGraphicsView::leaveEvent(event);
 }
 
@@ -218,19 +287,41 @@ void MapView::paintEvent(QPaintEvent* event) {
                         "(Ctrl+O), or drop a map .yaml or a .waymark project here."));
 }
 
-void MapView::contextMenuEvent(QContextMenuEvent* event) {
+const RobotMarker* MapView::robotAt(const QPoint& viewPos) const {
     const MapScene* s = mapScene();
     const RobotMarker* nearest = nullptr;
     double best = kRobotHitRadius;
     if (s)
         for (const RobotMarker& r : s->robots()) {
-            const QPointF at = mapFromScene(s->toScene({r.pose.x, r.pose.y}));
-            if (const double d = std::hypot(at.x() - event->pos().x(), at.y() - event->pos().y());
-                d <= best) {
+            const QPointF at = viewportTransform().map(s->toScene({r.pose.x, r.pose.y}));
+            if (const double d = std::hypot(at.x() - viewPos.x(), at.y() - viewPos.y()); d <= best) {
                 best = d;
                 nearest = &r;
             }
         }
+    return nearest;
+}
+
+void MapView::updateHover(const QPoint& viewPos) {
+    std::optional<ObjectRef> annotation;
+    QString robot;
+    if (const RobotMarker* r = robotAt(viewPos))
+        robot = r->id;
+    else
+        for (QGraphicsItem* item : items(viewPos))
+            if (const auto* a = dynamic_cast<const AnnotationItem*>(item)) {
+                annotation = a->ref();
+                break;
+            }
+    if (annotation == m_hoveredAnnotation && robot == m_hoveredRobot)
+        return;
+    m_hoveredAnnotation = annotation;
+    m_hoveredRobot = robot;
+    layoutLabels();
+}
+
+void MapView::contextMenuEvent(QContextMenuEvent* event) {
+    const RobotMarker* nearest = robotAt(event->pos());
     if (!nearest) {
         QGraphicsView::contextMenuEvent(event);
         return;
@@ -258,39 +349,19 @@ void MapView::reportCursor(const QPoint& viewPos) {
     Q_EMIT cursorMoved(text);
 }
 
+ScaleBar MapView::scaleBar() const {
+    const MapScene* s = mapScene();
+    const double metresPerPixel = (s ? s->resolution() : 1.0) / pixelsPerCell();
+    return layoutScaleBar(metresPerPixel, viewport()->width(), viewport()->height(), font());
+}
+
 void MapView::drawForeground(QPainter* painter, const QRectF&) {
     const MapScene* s = mapScene();
     if (!s || !s->gridLayer())
         return;
-    // A scale bar of a round length, about a fifth of the view wide, in the lower left corner.
-    const double metresPerPixel = s->resolution() / pixelsPerCell();
-    const double wanted = metresPerPixel * viewport()->width() / 5.0;
-    const double magnitude = std::pow(10.0, std::floor(std::log10(wanted)));
-    double metres = magnitude;
-    for (double step : {1.0, 2.0, 5.0, 10.0})
-        if (step * magnitude <= wanted)
-            metres = step * magnitude;
-    const double px = metres / metresPerPixel;
-
     painter->save();
     painter->resetTransform();
-    painter->setRenderHint(QPainter::Antialiasing);
-    const QPointF origin(16, viewport()->height() - 18);
-    painter->setPen(Qt::NoPen);
-    painter->setBrush(QColor(255, 255, 255, 210));
-    QFont font(QStringLiteral("DejaVu Sans"));
-    font.setPixelSize(12);
-    painter->setFont(font);
-    const QString label =
-        metres >= 1.0 ? QStringLiteral("%1 m").arg(metres) : QStringLiteral("%1 cm").arg(metres * 100);
-    const double labelWidth = painter->fontMetrics().horizontalAdvance(label);
-    painter->drawRoundedRect(QRectF(origin.x() - 8, origin.y() - 16, px + labelWidth + 26, 28), 4, 4);
-    painter->setPen(QPen(Qt::black, 3));
-    painter->drawLine(origin, origin + QPointF(px, 0));
-    painter->setPen(QPen(Qt::black, 1.5));
-    painter->drawLine(origin + QPointF(0, -6), origin + QPointF(0, 6));
-    painter->drawLine(origin + QPointF(px, -6), origin + QPointF(px, 6));
-    painter->drawText(origin + QPointF(px + 8, 4), label);
+    paintScaleBar(*painter, scaleBar());
     painter->restore();
 }
 

@@ -1,14 +1,19 @@
 #pragma once
 
+#include "selection_model.h"
+
 #include "model/geometry.h"
 
 #include <QGraphicsView>
+#include <QTimer>
 
 #include <optional>
 
 namespace waymark {
 
 class MapScene;
+struct RobotMarker;
+struct ScaleBar;
 class ToolManager;
 
 /// The view of one local map: wheel zoom at the cursor from the whole map down to single cells, pan
@@ -39,6 +44,14 @@ public:
     /// Centres the view on a map-frame point.
     void centerOnMapPoint(const Point2D& p);
 
+    /// Lays the labels of the markers in and near the view out again so that none covers another:
+    /// the selection and the marker under the cursor first, then robots, POIs and switching nodes; a
+    /// label with no free side around its marker is hidden. Runs on every zoom and scroll, and soon after
+    /// the scene's markers change.
+    void layoutLabels();
+    /// The scale bar drawn over the map, in viewport pixels.
+    ScaleBar scaleBar() const;
+
 Q_SIGNALS:
     /// The cursor's place on the map: map-frame metres, the cell and its value when inside the grid.
     void cursorMoved(const QString& description);
@@ -63,12 +76,19 @@ private:
     void reportCursor(const QPoint& viewPos);
     /// Labels when few annotations are in view, compact markers when many are.
     void updateAnnotationDetail();
+    /// The robot whose body is within kRobotHitRadius of a viewport point, the nearest; null if none.
+    const RobotMarker* robotAt(const QPoint& viewPos) const;
+    /// Notes the marker under the cursor; its label is shown whatever it covers.
+    void updateHover(const QPoint& viewPos);
     double minPixelsPerCell() const;
 
     ToolManager* m_tools = nullptr;
     bool m_spaceHeld = false;
     bool m_keepFitted = false; ///< refit on resize until the user zooms or pans
     std::optional<QPoint> m_panFrom;
+    QTimer m_labelLayout; ///< gathers the scene's changes into one layout
+    std::optional<ObjectRef> m_hoveredAnnotation;
+    QString m_hoveredRobot;
 };
 
 } // namespace waymark

@@ -30,6 +30,41 @@ RobotLayerItem::RobotLayerItem(QTransform toScene, double originYaw, QRectF boun
     , m_bounds(bounds) {
     setZValue(30);
     setAcceptedMouseButtons(Qt::NoButton);
+    m_font = QFont(QStringLiteral("DejaVu Sans"));
+    m_font.setPixelSize(11);
+    m_font.setBold(true);
+}
+
+const QStaticText& RobotLayerItem::labelText(const RobotMarker& robot) {
+    auto label = m_labels.find(robot.id);
+    if (label == m_labels.end() || label->text() != robot.label) {
+        label = m_labels.insert(robot.id, QStaticText(robot.label));
+        label->prepare(QTransform(), m_font);
+    }
+    return *label;
+}
+
+QSizeF RobotLayerItem::labelSize(const RobotMarker& robot) {
+    return labelText(robot).size() + QSizeF(6, 2);
+}
+
+void RobotLayerItem::setLabelSides(QHash<QString, std::optional<LabelSide>> sides) {
+    if (sides == m_labelSides)
+        return;
+    m_labelSides = std::move(sides);
+    update();
+}
+
+std::optional<LabelSide> RobotLayerItem::labelSide(const QString& id) const {
+    return m_labelSides.value(id, kPreferredLabelSide);
+}
+
+std::optional<QRectF> RobotLayerItem::labelRect(const QString& id) {
+    const RobotMarker* r = robot(id);
+    const auto side = labelSide(id);
+    if (!r || !side)
+        return std::nullopt;
+    return labelBox(QPointF(0, 0), labelSize(*r), kLabelClearance, *side);
 }
 
 void RobotLayerItem::setRobots(std::vector<RobotMarker> robots) {
@@ -73,10 +108,7 @@ void RobotLayerItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* op
     }
 
     // Bodies from sprites: stroking a thousand outlines a frame costs more than the rest of the frame.
-    QFont font(QStringLiteral("DejaVu Sans"));
-    font.setPixelSize(11);
-    font.setBold(true);
-    painter->setFont(font);
+    painter->setFont(m_font);
     const qreal dpr = painter->device() ? painter->device()->devicePixelRatioF() : 1.0;
     int labelled = 0;
     for (const RobotMarker& r : m_robots) {
@@ -91,17 +123,16 @@ void RobotLayerItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* op
         const QColor colour = robotColor(r.look);
         if (crowded && ++labelled > kMaxLabelledRobots)
             continue;
-        auto label = m_labels.find(r.id);
-        if (label == m_labels.end() || label->text() != r.label) {
-            label = m_labels.insert(r.id, QStaticText(r.label));
-            label->prepare(QTransform(), font);
-        }
-        const QRectF box(at + QPointF(16, 6), label->size() + QSizeF(6, 2));
+        const auto side = labelSide(r.id);
+        if (!side)
+            continue;
+        const QStaticText& label = labelText(r);
+        const QRectF box = labelBox(at, label.size() + QSizeF(6, 2), kLabelClearance, *side);
         painter->setPen(Qt::NoPen);
         painter->setBrush(QColor(255, 255, 255, 215));
         painter->drawRoundedRect(box, 3, 3);
         painter->setPen(colour.darker(130));
-        painter->drawStaticText(box.topLeft() + QPointF(3, 1), *label);
+        painter->drawStaticText(box.topLeft() + QPointF(3, 1), label);
     }
     painter->restore();
 }

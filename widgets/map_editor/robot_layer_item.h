@@ -1,13 +1,17 @@
 #pragma once
 
+#include "label_placement.h"
+
 #include "model/geometry.h"
 
+#include <QFont>
 #include <QGraphicsItem>
 #include <QHash>
 #include <QPixmap>
 #include <QStaticText>
 #include <QTransform>
 
+#include <optional>
 #include <vector>
 
 namespace waymark {
@@ -41,6 +45,9 @@ public:
     }
     /// Bodies are drawn from sprites rendered once per look and heading, in steps of 360° / kHeadings.
     static constexpr int kHeadings = 72;
+    /// Labels keep this far (pixels) from the body's centre, beside its nose.
+    static constexpr double kLabelClearance = 12.0;
+    static constexpr LabelSide kPreferredLabelSide = LabelSide::SouthEast;
 
     /// `toScene` maps map-frame metres to scene units; `originYaw` turns map headings into scene ones.
     RobotLayerItem(QTransform toScene, double originYaw, QRectF bounds, QGraphicsItem* parent = nullptr);
@@ -50,18 +57,31 @@ public:
     const std::vector<RobotMarker>& robots() const { return m_robots; }
     std::size_t robotCount() const { return m_robots.size(); }
 
+    /// The size of a robot's label box (device pixels).
+    QSizeF labelSize(const RobotMarker& robot);
+    /// Where each robot's label goes (nullopt: hidden), as the view laid them out; robots not listed keep
+    /// theirs on the preferred side.
+    void setLabelSides(QHash<QString, std::optional<LabelSide>> sides);
+    std::optional<LabelSide> labelSide(const QString& id) const;
+    /// A robot's label box relative to its centre on screen; nullopt when it is hidden.
+    std::optional<QRectF> labelRect(const QString& id);
+
     QRectF boundingRect() const override { return m_bounds; }
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
 private:
     /// The body of a robot of this look facing `bucket` × 5° on screen, centred in the pixmap.
     const QPixmap& bodySprite(RobotLook look, int bucket, qreal devicePixelRatio);
+    /// The prepared text of a robot's label.
+    const QStaticText& labelText(const RobotMarker& robot);
 
     QTransform m_toScene;
     double m_originYaw;
     QRectF m_bounds;
     std::vector<RobotMarker> m_robots;
+    QFont m_font;
     QHash<QString, QStaticText> m_labels;
+    QHash<QString, std::optional<LabelSide>> m_labelSides;
     QHash<quint64, QPixmap> m_sprites;
 };
 
