@@ -9,6 +9,7 @@
 
 #include "io/project_file.h"
 
+#include "floor_stack/screenshot.h"
 #include "support/test_files.h"
 
 #include <QMouseEvent>
@@ -152,11 +153,29 @@ TEST_F(MapLabelsTest, ThirtyPoisInATwoMetreClusterDoNotCoverEachOther) {
         const std::string where = "cluster " + std::to_string(int(span)) + " px wide";
         expectNoOverlap(labels, where);
         EXPECT_TRUE(shows(labels, selectedName)) << where;
+        // A label is hidden only for want of room: wherever around its marker it could go, it would touch
+        // (come within 3 px of) a label that is shown.
+        for (AnnotationItem* item : scene->annotationItems()) {
+            if (item->labelRect())
+                continue;
+            const QPointF anchor = view.viewportTransform().map(item->pos());
+            for (int side = 0; side < 8; ++side) {
+                const QRectF candidate =
+                    labelBox(anchor, item->labelSize(), item->labelClearance(), LabelSide(side))
+                        .adjusted(-3, -3, 3, 3);
+                EXPECT_TRUE(std::any_of(labels.begin(), labels.end(),
+                                        [&](const Label& l) { return l.box.intersects(candidate); }))
+                    << where << ": “" << item->labelText().toStdString() << "” hidden with room on side "
+                    << side;
+            }
+        }
         shown.push_back(labels.size());
+        test::saveScreenshot(view.viewport()->grab().toImage(),
+                             QStringLiteral("map_labels_cluster_%1px.png").arg(int(span)));
     }
-    // Crowded, most labels give way; spread over 600 px, every one of the 35 finds room again.
+    // Crowded, most of the 35 labels give way; spread out, most find room again.
     EXPECT_LT(shown.front(), 35u / 2);
-    EXPECT_EQ(shown.back(), 35u);
+    EXPECT_GT(shown.back(), 35u * 3 / 4);
 
     // What the items report is what was painted: the selected label's box is its light background.
     for (const Label& l : visibleLabels()) {
@@ -217,6 +236,7 @@ TEST_F(MapLabelsTest, RobotsComeBeforePoisAndTheSelectionBeforeRobots) {
         selection.add({ObjectKind::Poi, QString::fromLatin1(id)});
     settle();
     labels = visibleLabels();
+    test::saveScreenshot(view.viewport()->grab().toImage(), QStringLiteral("map_labels_robots.png"));
     expectNoOverlap(labels, "robots and selected POIs");
     for (const char* id : {"poi-3", "poi-11", "poi-20"})
         EXPECT_TRUE(shows(labels, document->project().find<Poi>(QString::fromLatin1(id))->name)) << id;

@@ -107,9 +107,9 @@ std::vector<int> placeLabels(const std::vector<LabelRequest>& requests) {
         const LabelRequest& r = requests[i];
         std::array<int, kSides + 2> tried{};
         int count = 0;
+        tried[std::size_t(count++)] = int(r.preferred);
         if (r.previous >= 0 && r.previous < kSides)
             tried[std::size_t(count++)] = r.previous;
-        tried[std::size_t(count++)] = int(r.preferred);
         for (int side = 0; side < kSides; ++side)
             tried[std::size_t(count++)] = side;
         for (int k = 0; k < count && sides[i] < 0; ++k) {

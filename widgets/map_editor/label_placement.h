@@ -21,7 +21,8 @@ struct LabelRequest {
     /// every other rank.
     bool always = false;
     LabelSide preferred = LabelSide::NorthEast;
-    /// The side it had in the last layout, tried first so that labels stay put while the view zooms.
+    /// The side it had in the last layout, tried next after the preferred one, so that a label that had
+    /// to move stays put while the view zooms rather than trying each side in turn.
     int previous = -1;
 };
 
@@ -29,7 +30,7 @@ struct LabelRequest {
 QRectF labelBox(QPointF anchor, QSizeF size, double clearance, LabelSide side);
 
 /// Places the labels so that no two boxes intersect: by rank (in the order given within one), each on
-/// its previous side, its preferred side or the other sides in turn; the side taken for each request
+/// its preferred side, its previous side or the other sides in turn; the side taken for each request
 /// (as an int of LabelSide), or -1 when it is hidden for want of room. A label that is `always` shown
 /// and finds no free side goes on its preferred side (and may cover another `always` label). Occupied
 /// boxes are kept in a grid of buckets, so a layout costs about a dozen rectangle tests per label.
