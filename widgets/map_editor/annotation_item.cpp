@@ -25,9 +25,7 @@ AnnotationItem::AnnotationItem(ObjectRef ref, QGraphicsItem* parent)
 void AnnotationItem::setCompact(bool compact) {
     if (compact == m_compact)
         return;
-    prepareGeometryChange();
-    m_compact = compact;
-    updateGeometry();
+    m_compact = compact; // the bounds hold the label either way: no scene index update for a crowd
     update();
 }
 
@@ -71,10 +69,8 @@ void AnnotationItem::setLabel(const QString& label) {
 void AnnotationItem::setHighlighted(bool highlighted) {
     if (highlighted == m_highlighted)
         return;
-    prepareGeometryChange();
     m_highlighted = highlighted;
     setZValue(highlighted ? 20 : 10);
-    updateGeometry();
     update();
 }
 
@@ -95,8 +91,11 @@ void AnnotationItem::updateGeometry() {
     m_labelSize = text.isEmpty() ? QSizeF() : markerLabelBox(text).size();
     const double r = kHandleDistancePx + kHandleRadiusPx + 2;
     m_bounds = QRectF(-r, -r, 2 * r, 2 * r);
-    if (const auto label = labelRect())
-        m_bounds = m_bounds.united(label->adjusted(-1, -1, 1, 1));
+    // Where the label is or, hidden, where it shows when selected: compact or not, highlighted or not.
+    if (!m_labelSize.isEmpty())
+        m_bounds = m_bounds.united(
+            labelBox(QPointF(0, 0), m_labelSize, labelClearance(), m_labelSide.value_or(preferredLabelSide()))
+                .adjusted(-1, -1, 1, 1));
 }
 
 QRectF AnnotationItem::boundingRect() const {

@@ -50,7 +50,8 @@ void MapView::updateAnnotationDetail() {
     int inView = 0;
     for (QGraphicsItem* item : s->items(visible, Qt::IntersectsItemBoundingRect, Qt::AscendingOrder))
         inView += item->flags().testFlag(QGraphicsItem::ItemIgnoresTransformations);
-    s->setCompactAnnotations(inView > kMaxLabelledAnnotations);
+    m_compactAnnotations = inView > kMaxLabelledAnnotations;
+    s->setCompactAnnotations(m_compactAnnotations);
     layoutLabels();
 }
 
@@ -64,22 +65,33 @@ void MapView::layoutLabels() {
     const QTransform toView = viewportTransform();
     std::vector<LabelRequest> requests;
     std::vector<AnnotationItem*> items;
-    // Only the markers near the view (a scene index query, not every marker of the map), in the same
-    // order every time, so that equal ranks do not swap places between two layouts.
-    for (QGraphicsItem* item : s->items(mapToScene(near.toAlignedRect()).boundingRect(),
-                                        Qt::IntersectsItemBoundingRect, Qt::DescendingOrder, toView))
-        if (auto* a = dynamic_cast<AnnotationItem*>(item);
-            a && !a->labelSize().isEmpty() &&
-            (!a->isCompact() || a->isHighlighted() || m_hoveredAnnotation == a->ref()))
-            items.push_back(a);
+    const auto alwaysShown = [&](const AnnotationItem* a) {
+        return a->isHighlighted() || m_hoveredAnnotation == a->ref();
+    };
+    if (m_compactAnnotations) {
+        // A crowd draws no labels but the selection's and the hovered marker's: only those take part.
+        QList<ObjectRef> refs = s->selection()->selected();
+        if (m_hoveredAnnotation)
+            refs << *m_hoveredAnnotation;
+        for (const ObjectRef& ref : std::as_const(refs))
+            if (AnnotationItem* a = s->item(ref);
+                a && !a->labelSize().isEmpty() && std::find(items.begin(), items.end(), a) == items.end())
+                items.push_back(a);
+    } else {
+        // The markers near the view (a scene index query, not every marker of the map).
+        for (QGraphicsItem* item : s->items(mapToScene(near.toAlignedRect()).boundingRect(),
+                                            Qt::IntersectsItemBoundingRect, Qt::DescendingOrder, toView))
+            if (auto* a = dynamic_cast<AnnotationItem*>(item); a && !a->labelSize().isEmpty())
+                items.push_back(a);
+    }
+    // The same order every time, so that equal ranks do not swap places between two layouts.
     std::sort(items.begin(), items.end(), [](const AnnotationItem* a, const AnnotationItem* b) {
         return std::pair(int(a->ref().kind), a->ref().id) < std::pair(int(b->ref().kind), b->ref().id);
     });
     for (AnnotationItem* item : items) {
         const auto side = item->labelSide();
         requests.push_back({toView.map(item->pos()), item->labelSize(), item->labelClearance(),
-                            item->ref().kind == ObjectKind::Poi ? 2 : 3,
-                            item->isHighlighted() || m_hoveredAnnotation == item->ref(),
+                            item->ref().kind == ObjectKind::Poi ? 2 : 3, alwaysShown(item),
                             item->preferredLabelSide(), side ? int(*side) : -1});
     }
     RobotLayerItem* layer = s->robotLayer();

@@ -86,7 +86,8 @@ private:
     bool m_spaceHeld = false;
     bool m_keepFitted = false; ///< refit on resize until the user zooms or pans
     std::optional<QPoint> m_panFrom;
-    QTimer m_labelLayout; ///< gathers the scene's changes into one layout
+    bool m_compactAnnotations = false; ///< too many markers in view for labels
+    QTimer m_labelLayout;              ///< gathers the scene's changes into one layout
     std::optional<ObjectRef> m_hoveredAnnotation;
     QString m_hoveredRobot;
 };
