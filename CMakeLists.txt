@@ -15,7 +15,19 @@ option(WAYMARK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(WAYMARK_BUILD_TESTS "Build the test suite" ON)
 option(WAYMARK_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
-if(WAYMARK_SANITIZE)
+option(WAYMARK_FUZZ "Build the fuzz targets as libFuzzer programs (clang; build target waymark_fuzz_targets)" OFF)
+
+if(WAYMARK_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "WAYMARK_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+    endif()
+    # Everything instrumented for coverage and checked by ASan and UBSan; -fsanitize=fuzzer (libFuzzer's
+    # main) only on the fuzz programs.
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                        -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+elseif(WAYMARK_SANITIZE)
+    # -fno-sanitize-recover: an undefined behaviour aborts the test instead of printing and passing.
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)
 endif()

@@ -187,3 +187,6 @@ waymark_test(waymark_annotate_cli_tests
 add_dependencies(waymark_annotate_cli_tests waymark waymark-explore-sim)
 target_compile_definitions(waymark_annotate_cli_tests PRIVATE WAYMARK_CLI="$<TARGET_FILE:waymark>"
                                                               WAYMARK_EXPLORE_SIM="$<TARGET_FILE:waymark-explore-sim>")
+
+# Fuzz targets; in this build their corpus and regression replays (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)
