@@ -2,6 +2,7 @@
 
 #include <QFileInfo>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
@@ -9,6 +10,24 @@
 #include <unistd.h>
 
 namespace waymark {
+
+namespace {
+
+/// Up to `maxBytes` of the file, read in chunks: QIODevice::read(n) allocates n bytes before reading,
+/// so one call with a reader's limit (256 MiB for an image list) cost that much for every small file.
+QByteArray readAtMost(QFile& file, qint64 maxBytes) {
+    QByteArray data;
+    char chunk[64 * 1024];
+    while (data.size() < maxBytes) {
+        const qint64 n = file.read(chunk, std::min<qint64>(qint64(sizeof chunk), maxBytes - data.size()));
+        if (n <= 0)
+            break;
+        data.append(chunk, qsizetype(n));
+    }
+    return data;
+}
+
+} // namespace
 
 Status openRegularFile(QFile& file, const QString& path, const QString& what) {
     const QFileInfo info(path);
@@ -38,7 +57,7 @@ Result<QByteArray> readBoundedFile(const QString& path, qint64 maxBytes, const Q
     QFile file;
     if (Status s = openRegularFile(file, path, what))
         return *s;
-    QByteArray data = file.read(maxBytes + 1);
+    QByteArray data = readAtMost(file, maxBytes + 1);
     if (data.size() > maxBytes) {
         const QString limit = maxBytes % (qint64(1) << 20) == 0
                                   ? QStringLiteral("%1 MiB").arg(maxBytes >> 20)

@@ -1,5 +1,6 @@
 // The exploration run's files: TUM trajectories, camera calibrations in both forms, the rig, the image
 // list and the folder as a whole; bad input names its file and line.
+#include "io/bounded_file.h"
 #include "io/camera_calibration.h"
 #include "io/exploration_run.h"
 #include "io/tum_trajectory.h"
@@ -114,6 +115,22 @@ TEST(TumTrajectory, RefusesADeviceInsteadOfReadingForever) {
     auto path = readTumTrajectory(QStringLiteral("/dev/zero"));
     ASSERT_FALSE(path);
     EXPECT_TRUE(errorOf(path.error()).contains(QLatin1String("not a regular file")));
+}
+
+// Found by the image_list fuzz target: every images.txt cost its 256 MiB limit in memory before reading.
+TEST(BoundedFile, ASmallFileUnderAHugeLimitCostsItsSizeNotTheLimit) {
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("images.txt"));
+    writeFile(file, "1.0 a.png\n");
+    // A limit no allocation could meet: reading may only take what the file holds.
+    const auto text = readBoundedFile(file, qint64(1) << 50, QStringLiteral("an image list"));
+    ASSERT_TRUE(text) << errorOf(text.error()).toStdString();
+    EXPECT_EQ(text.value(), QByteArray("1.0 a.png\n"));
+    // The limit still holds, one byte over it refused.
+    writeFile(file, QByteArray(70 * 1024 + 1, 'x'));
+    EXPECT_FALSE(readBoundedFile(file, 70 * 1024, QStringLiteral("an image list")));
+    writeFile(file, QByteArray(70 * 1024, 'x'));
+    EXPECT_TRUE(readBoundedFile(file, 70 * 1024, QStringLiteral("an image list")));
 }
 
 TEST(CameraCalibration, ReadsRosCameraInfoYaml) {
