@@ -1,5 +1,7 @@
 #include "vcard.h"
 
+#include <QRegularExpression>
+
 #include <optional>
 
 namespace waymark {
@@ -74,6 +76,11 @@ std::optional<QString> parseNameAndParams(const QString& head, VCardProperty& pr
         const qsizetype eq = segment.indexOf(QLatin1Char('='));
         // vCard 2.1 style bare parameters ("TEL;WORK:") are read as TYPE values.
         const QString key = eq < 0 ? QStringLiteral("TYPE") : segment.left(eq).trimmed().toUpper();
+        // RFC 2426 §4: a parameter name is letters, digits and '-'; anything else (a quote) could not be
+        // written back readably.
+        static const QRegularExpression kParamName(QStringLiteral("^[A-Z0-9-]+$"));
+        if (!kParamName.match(key).hasMatch())
+            return QStringLiteral("parameter name “%1” is not letters, digits and '-'").arg(key);
         QStringList values;
         QString value;
         quoted = false;

@@ -62,6 +62,20 @@ TEST(VCard, UnfoldsAndAcceptsLfGroupsAndQuotedParameters) {
     EXPECT_EQ(card.properties[1].params.front().second, QStringList{QStringLiteral("a:b;c")});
 }
 
+// Found by the vcard fuzz target: a quote in a parameter's name was read, then written back as a line
+// that could not be read again.
+TEST(VCard, RefusesAParameterNameItCouldNotWriteBack) {
+    const auto card =
+        parseVCard(QStringLiteral("BEGIN:VCARD\r\nVERSION:3.0\r\nADR;\"X=1\":;;Street\r\nEND:VCARD\r\n"));
+    ASSERT_FALSE(card) << toVCardText(card.value()).toStdString();
+    EXPECT_TRUE(card.error().toString().contains(QLatin1String("parameter name")))
+        << card.error().toString().toStdString();
+    const auto plain =
+        parseVCard(QStringLiteral("BEGIN:VCARD\r\nVERSION:3.0\r\nADR;X-ROOM-1=a:;;Street\r\nEND:VCARD\r\n"));
+    ASSERT_TRUE(plain);
+    EXPECT_TRUE(parseVCard(toVCardText(plain.value())));
+}
+
 TEST(VCard, ErrorsNameTheLine) {
     struct Case {
         QString text;
