@@ -54,6 +54,21 @@ Status checkDuplicateKeys(const YAML::Node& root, const QString& path) {
 } // namespace
 
 Result<YAML::Node> parseYamlDocument(const std::string& source, const QString& path) {
+    // YAML 1.2 (§5.1, c-printable) allows no C0 control character but tab, LF and CR, nor DEL; and
+    // yaml-cpp 0.7's LoadAll loops forever on some of them (",:e\0…", found by the camera_calibration
+    // fuzz target). So they are refused before it sees them.
+    int line = 1;
+    for (const char c : source) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '\n')
+            ++line;
+        else if ((u < 0x20 && c != '\t' && c != '\r') || u == 0x7f)
+            return Error{path,
+                         QStringLiteral("line %1").arg(line),
+                         QStringLiteral("holds the control character 0x%1: not YAML text")
+                             .arg(u, 2, 16, QLatin1Char('0')),
+                         {}};
+    }
     std::vector<YAML::Node> documents;
     try {
         documents = YAML::LoadAll(source);

@@ -60,3 +60,17 @@ TEST_F(YamlDocumentTest, TheSameKeyInTwoMappingsIsFine) {
     auto r = readMapYaml(write(kMap + "extra:\n  a: {x: 1}\n  b: {x: 2}\n"));
     EXPECT_TRUE(r) << r.error().toString().toStdString();
 }
+
+TEST_F(YamlDocumentTest, AControlCharacterIsRefusedWithItsLineNotLoopedOn) {
+    // yaml-cpp 0.7's LoadAll never returned on these (found by the camera_calibration and camera_rig
+    // fuzz targets); YAML 1.2 allows no C0 control character but tab, LF and CR.
+    auto nul = readCameraCalibration(write(QByteArray(",:e\0\xd9\0 d", 8)));
+    ASSERT_FALSE(nul);
+    EXPECT_EQ(nul.error().location, QStringLiteral("line 1"));
+    EXPECT_TRUE(nul.error().message.contains(QStringLiteral("control character 0x00")));
+    auto etb = readMapYaml(write(kMap + "note: on \x17\x17\n"));
+    ASSERT_FALSE(etb);
+    EXPECT_EQ(etb.error().location, QStringLiteral("line 7"));
+    // Tabs and CRLF are text.
+    EXPECT_TRUE(readMapYaml(write(QByteArray(kMap).replace("\n", "\r\n").replace(": ", ":\t"))));
+}
