@@ -5,8 +5,8 @@
 #include "segmentation_matrix.h"
 
 #include "io/pressure_log.h"
-#include "io/tum_trajectory.h"
 #include "io/project_file.h"
+#include "io/tum_trajectory.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -176,7 +176,8 @@ int main(int argc, char** argv) {
             return fail(route.error().toString());
         run = std::move(route.value().run);
         if (parser.isSet(trajectory))
-            if (auto e = writeTumTrajectory(parser.value(trajectory), route.value().path, QStringLiteral("waymark-pressure-sim route run")))
+            if (auto e = writeTumTrajectory(parser.value(trajectory), route.value().path,
+                                            QStringLiteral("waymark-pressure-sim route run")))
                 return fail(e->toString());
     } else if (name == QLatin1String("week")) {
         run = sim::simulateLongRun(7 * 86400.0, options);

@@ -270,8 +270,9 @@ Result<Scene> buildScene(const Project& project, const QString& projectPath, con
             continue;
         }
         // The payload `waymark doorplates` prints with the template's code payload set alike.
-        const DoorplatePayload payload = payloadForPoi(project, *poi, options.codeWidthMm,
-                                                       options.compactPayload ? CodePayload::Compact : CodePayload::Full);
+        const DoorplatePayload payload =
+            payloadForPoi(project, *poi, options.codeWidthMm,
+                          options.compactPayload ? CodePayload::Compact : CodePayload::Full);
         const QString text = doorplatePayloadText(payload);
         auto symbol = encodeDataMatrix(text.toUtf8());
         if (!symbol)

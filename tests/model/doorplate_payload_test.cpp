@@ -187,5 +187,6 @@ TEST(DoorplatePayload, CompactCarriesTheNameAndTheWaymarkFieldsOnly) {
     ASSERT_TRUE(parsed);
     EXPECT_EQ(parsed.value().poiId, QStringLiteral("poi-7"));
     EXPECT_EQ(parsed.value().widthMm, 150.0);
-    EXPECT_LT(text.toUtf8().size() * 2, doorplatePayloadText(payloadForPoi(project, xray(), 150)).toUtf8().size());
+    EXPECT_LT(text.toUtf8().size() * 2,
+              doorplatePayloadText(payloadForPoi(project, xray(), 150)).toUtf8().size());
 }

@@ -79,7 +79,8 @@ TemplateEditor::TemplateEditor(QWidget* parent)
     });
     m_payload = new QComboBox;
     m_payload->addItem(tr("The whole contact (phones)"), toString(CodePayload::Full));
-    m_payload->addItem(tr("Name and Waymark fields (robots read it from further)"), toString(CodePayload::Compact));
+    m_payload->addItem(tr("Name and Waymark fields (robots read it from further)"),
+                       toString(CodePayload::Compact));
     m_fields[QStringLiteral("code payload")] = m_payload;
     code->addRow(tr("Code carries"), m_payload);
     connect(m_payload, &QComboBox::activated, this, [this](int) {
